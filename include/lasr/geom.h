@@ -1,0 +1,76 @@
+/* geom.h — mesostructure generation (ldpm.md §1–3).
+ *
+ * mix design → sieve sampling (Fuller) → try-and-reject placement → boundary nodes
+ * → Delaunay (CGAL shim) → tessellation (12 facets per tet, gap-midpoint rule).
+ * Geometry knows nothing of scenarios or mechanics: the app fills lasr_geom_config.
+ */
+#ifndef LASR_GEOM_H
+#define LASR_GEOM_H
+
+#include <stdint.h>
+#include <gsl/gsl_rng.h>
+#include "lasr/context.h"
+#include "lasr/mesh.h"
+#include "lasr/timings.h"
+
+/* Mix design and simulated size range (kg/m³, mm). */
+typedef struct lasr_mix {
+    double cement_kg_m3;   /* c */
+    double water_cement;   /* w/c */
+    double air_fraction;   /* v_air, 0..1 */
+    double rho_cement;     /* kg/m³ (3150) */
+    double rho_water;      /* kg/m³ (1000) */
+    double d_min, d_max;   /* d0, da, mm */
+    double fuller_n;       /* nF */
+} lasr_mix;
+
+/* v_a = 1 − c/ρ_c − w/ρ_w − v_air (ldpm.md §1). */
+double lasr_mix_aggregate_fraction(const lasr_mix *mix);
+/* v_a0 = [1 − (d0/da)^nF] v_a: the simulated aggregate volume fraction. */
+double lasr_mix_simulated_fraction(const lasr_mix *mix);
+/* ⟨d³⟩ of the sampling distribution with q = 3 − nF (closed form, mm³). */
+double lasr_sieve_mean_cube(const lasr_mix *mix);
+/* Inverse CDF of the number distribution: d(P) = d0 [1 − P(1 − (d0/da)^q)]^(−1/q). */
+double lasr_sieve_diameter(const lasr_mix *mix, double P);
+/* CDF of the number distribution (inverse of the above), for KS tests. */
+double lasr_sieve_cdf(const lasr_mix *mix, double d);
+
+/* Draw diameters until their volume reaches v_a0 · volume_mm3 (the last draw is kept
+ * only if it brings the total closer to the target), sorted largest first.
+ * *d is malloc'ed; caller frees. */
+int lasr_sieve_sample(lasr_ctx *ctx, const lasr_mix *mix, double volume_mm3, gsl_rng *rng,
+                      double **d, int64_t *n);
+
+typedef struct lasr_geom_config {
+    lasr_specimen specimen;
+    lasr_mix mix;
+    uint64_t seed;
+    double gap_kappa;        /* κ: minimum gap between aggregates = κ·d0 (0.2) */
+    double surface_clearance;/* min distance of an aggregate surface from the specimen surface, in d0 (0.5) */
+    double boundary_spacing; /* boundary node spacing, in d0 (1.5; must be in [1, 2]) */
+    int64_t max_attempts_per_particle; /* placement gives up after this many rejections of one particle */
+} lasr_geom_config;
+
+/* Specimen volume, mm³. */
+double lasr_specimen_volume(const lasr_specimen *s);
+
+/* Whole pipeline.  Stages are timed into `t` (may be NULL): "sieve", "placement",
+ * "boundary", "delaunay", "tessellation".  A fraction that cannot be packed returns
+ * LASR_ERR_INPUT with the achieved fraction in the message. */
+int lasr_mesh_generate(lasr_ctx *ctx, const lasr_geom_config *cfg, lasr_timings *t,
+                       lasr_mesh **out);
+
+/* Delaunay tetrahedralization of n points (CGAL shim, the only C++ file).
+ * *tet (4 per tet, positively oriented) is malloc'ed; caller frees. */
+int lasr_delaunay(lasr_ctx *ctx, int64_t n, const double *x, int64_t *n_tets, int64_t **tet);
+
+/* Fill facets and cell volumes of a mesh whose particles and tets are set. */
+int lasr_tessellate(lasr_ctx *ctx, lasr_mesh *m);
+
+/* Read a FreeCAD/Chrono LDPM pre-processor set "<prefix>-data-particles.dat" (+ tets)
+ * and tessellate it with lasr's own code; particles with d = 0 are boundary nodes and
+ * get 1.1·d0. */
+int lasr_mesh_read_preprocessor(lasr_ctx *ctx, const char *prefix, double d0,
+                                lasr_mesh **out);
+
+#endif

@@ -1,0 +1,71 @@
+/* mesh.h — the LDPM mesostructure: particles, tetrahedra, facets, cells.
+ *
+ * Particle order: aggregates first, [0, n_aggregates), largest first; then boundary
+ * nodes [n_aggregates, n_particles).  Boundary nodes carry the fictitious diameter
+ * 1.1·d0 used by the tessellation (ldpm.md §2).  Units: mm, mm², mm³.
+ *
+ * Facets: 12 per tetrahedron, facet f belongs to tet f/12, in the pre-processor's
+ * order (ldpm-preprocessor/README.md): local edges 1-2,1-2,1-3,1-3,1-4,1-4,2-3,2-3,
+ * 2-4,2-4,3-4,3-4 with faces F3,F4,F2,F4,F2,F3,F1,F4,F1,F3,F1,F2 (F_k opposite vertex k).
+ * For facet f between particles i = facet_node[2f] and j = facet_node[2f+1]:
+ *   n = (x_j − x_i)/ℓ, projected area A = a0·n > 0, centroid c = (T+F+E)/3,
+ *   frame (n, m, l) with l = n × m, sub-volumes V_i, V_j of the two sub-tetrahedra
+ *   (x_i,T,F,E) and (x_j,T,F,E), V_i + V_j = A ℓ / 3.
+ */
+#ifndef LASR_MESH_H
+#define LASR_MESH_H
+
+#include <stdint.h>
+
+/* Surface bitmask of a particle (0 for interior aggregates). */
+#define LASR_SURF_XMIN 0x01u
+#define LASR_SURF_XMAX 0x02u
+#define LASR_SURF_YMIN 0x04u
+#define LASR_SURF_YMAX 0x08u
+#define LASR_SURF_ZMIN 0x10u  /* bottom end face (prism and cylinder) */
+#define LASR_SURF_ZMAX 0x20u  /* top end face */
+#define LASR_SURF_LATERAL 0x40u /* cylinder mantle */
+
+typedef enum { LASR_SHAPE_PRISM = 0, LASR_SHAPE_CYLINDER = 1, LASR_SHAPE_EXTERNAL = 2 } lasr_shape;
+
+/* Specimen geometry.  Prism: [0,size[0]]×[0,size[1]]×[0,size[2]].
+ * Cylinder: axis along z through (radius, radius), z in [0, height]. */
+typedef struct lasr_specimen {
+    lasr_shape shape;
+    double size[3];      /* prism edges, mm */
+    double diameter, height; /* cylinder, mm */
+} lasr_specimen;
+
+typedef struct lasr_mesh {
+    lasr_specimen specimen;
+    double d0;              /* d_min used for boundary nodes and gaps, mm */
+
+    int64_t n_particles;
+    int64_t n_aggregates;
+    double *x;              /* [3 n_particles] centres, mm */
+    double *d;              /* [n_particles] diameter (aggregates) or 1.1 d0 (boundary), mm */
+    uint8_t *surface;       /* [n_particles] LASR_SURF_* bitmask; boundary node iff != 0 */
+
+    int64_t n_tets;
+    int64_t *tet;           /* [4 n_tets] particle indices, positively oriented */
+
+    int64_t n_facets;       /* 12 n_tets */
+    int64_t *facet_node;    /* [2 n_facets] i, j */
+    double *facet_vertex;   /* [9 n_facets] T, F, E (3 points) */
+    double *facet_area;     /* [n_facets] projected area A, mm² */
+    double *facet_area_vec; /* [3 n_facets] unprojected area vector a0 (a0·n > 0), mm² */
+    double *facet_centroid; /* [3 n_facets] mm */
+    double *facet_frame;    /* [9 n_facets] n, m, l unit vectors */
+    double *facet_length;   /* [n_facets] ℓ = |x_j − x_i|, mm */
+    double *facet_vol;      /* [2 n_facets] V_i, V_j, mm³ */
+
+    double *cell_volume;    /* [n_particles] mm³ */
+    double volume_specimen; /* exact specimen volume, mm³ */
+} lasr_mesh;
+
+/* Allocate a zeroed mesh with particle arrays for n particles (other arrays NULL). */
+int lasr_mesh_alloc_particles(lasr_mesh **out, int64_t n_particles);
+/* Free everything; NULL-safe, sets *m = NULL. */
+void lasr_mesh_destroy(lasr_mesh **m);
+
+#endif

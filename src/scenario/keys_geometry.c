@@ -1,0 +1,97 @@
+/* keys_geometry.c — scenario keys of the specimen and the mesostructure (ldpm.md §1–2),
+ * and their cross-key checks: d_min ≤ d_max, the specimen larger than d_max, a mix
+ * that leaves aggregate to simulate. */
+#include "lasr/scenario.h"
+#include "lasr/geom.h"
+#include <math.h>
+#include <string.h>
+
+const lasr_key_def lasr_keys_specimen[] = {
+    {"specimen.shape", LASR_T_ENUM, "prism", 0, 0, 0, "", "prism|cylinder",
+     "specimen shape; a cylinder has its axis along z"},
+    {"specimen.size_mm", LASR_T_VEC3, "[100, 100, 100]", 0, 1e5, LASR_KEY_MIN_EXCLUSIVE, "mm", NULL,
+     "prism edges [x, y, z]; the prism occupies [0,x]×[0,y]×[0,z]"},
+    {"specimen.diameter_mm", LASR_T_DOUBLE, "130", 0, 1e5, LASR_KEY_MIN_EXCLUSIVE, "mm", NULL,
+     "cylinder diameter"},
+    {"specimen.height_mm", LASR_T_DOUBLE, "240", 0, 1e5, LASR_KEY_MIN_EXCLUSIVE, "mm", NULL,
+     "cylinder height (along z)"},
+    {NULL, 0, NULL, 0, 0, 0, NULL, NULL, NULL},
+};
+
+const lasr_key_def lasr_keys_mesostructure[] = {
+    {"mesostructure.d_min_mm", LASR_T_DOUBLE, "4", 0, 1e4, LASR_KEY_MIN_EXCLUSIVE, "mm", NULL,
+     "smallest simulated aggregate diameter d0 (finer material is part of the matrix)"},
+    {"mesostructure.d_max_mm", LASR_T_DOUBLE, "12", 0, 1e4, LASR_KEY_MIN_EXCLUSIVE, "mm", NULL,
+     "largest aggregate diameter da"},
+    {"mesostructure.fuller_exponent", LASR_T_DOUBLE, "0.5", 0, 2.5, LASR_KEY_MIN_EXCLUSIVE, "-", NULL,
+     "exponent nF of the Fuller sieve curve F(d) = (d/da)^nF"},
+    {"mesostructure.cement_kg_m3", LASR_T_DOUBLE, "300", 0, 1500, LASR_KEY_MIN_EXCLUSIVE, "kg/m3", NULL,
+     "cement content c of the mix"},
+    {"mesostructure.water_cement_ratio", LASR_T_DOUBLE, "0.5", 0, 2, LASR_KEY_MIN_EXCLUSIVE, "-", NULL,
+     "water-to-cement mass ratio w/c"},
+    {"mesostructure.air_fraction", LASR_T_DOUBLE, "0.03", 0, 0.5, 0, "-", NULL,
+     "entrapped air volume fraction"},
+    {"mesostructure.cement_density_kg_m3", LASR_T_DOUBLE, "3150", 1000, 5000, 0, "kg/m3", NULL,
+     "density of the cement"},
+    {"mesostructure.seed", LASR_T_INT, "1", 0, 4294967295.0, 0, "-", NULL,
+     "random seed; the same seed gives the same mesostructure and the same results"},
+    {"mesostructure.placement_gap", LASR_T_DOUBLE, "0.2", 0, 2, 0, "-", NULL,
+     "minimum gap between two aggregates, as a multiple κ of d_min"},
+    {"mesostructure.surface_clearance", LASR_T_DOUBLE, "0.5", 0, 5, 0, "-", NULL,
+     "minimum distance of an aggregate from the specimen surface, as a multiple of d_min"},
+    {"mesostructure.boundary_spacing", LASR_T_DOUBLE, "1.5", 1, 2, 0, "-", NULL,
+     "spacing of the boundary nodes on the specimen surface, as a multiple of d_min"},
+    {"mesostructure.max_attempts", LASR_T_INT, "100000", 100, 1e9, 0, "-", NULL,
+     "placement gives up (packing error) after this many rejected positions for one aggregate"},
+    {"mesostructure.source", LASR_T_STRING, NULL, 0, 0, 0, "", NULL,
+     "optional prefix of a FreeCAD/Chrono LDPM pre-processor set (<prefix>-data-particles.dat, "
+     "-data-tets.dat) to tessellate instead of generating; relative to the scenario file"},
+    {NULL, 0, NULL, 0, 0, 0, NULL, NULL, NULL},
+};
+
+int lasr_validate_geometry(lasr_ctx *ctx, const lasr_scenario *s)
+{
+    double d0 = lasr_scn_num(s, "mesostructure.d_min_mm");
+    double da = lasr_scn_num(s, "mesostructure.d_max_mm");
+    if (d0 > da)
+        return lasr_scn_key_error(ctx, s, "mesostructure.d_min_mm",
+                                  "d_min_mm = %g exceeds d_max_mm = %g", d0, da);
+    if (lasr_scn_is_set(s, "mesostructure.source"))
+        return LASR_OK;
+    const char *shape = lasr_scn_str(s, "specimen.shape");
+    double smallest;
+    const char *key;
+    if (strcmp(shape, "prism") == 0) {
+        double v[3];
+        lasr_scn_vec3(s, "specimen.size_mm", v);
+        smallest = fmin(v[0], fmin(v[1], v[2]));
+        key = "specimen.size_mm";
+    } else {
+        double dia = lasr_scn_num(s, "specimen.diameter_mm");
+        double h = lasr_scn_num(s, "specimen.height_mm");
+        smallest = fmin(dia, h);
+        key = dia <= h ? "specimen.diameter_mm" : "specimen.height_mm";
+    }
+    double clear = lasr_scn_num(s, "mesostructure.surface_clearance");
+    if (smallest < da + 2.0 * clear * d0)
+        return lasr_scn_key_error(ctx, s, key,
+                                  "the specimen (smallest dimension %g mm) must be larger than "
+                                  "d_max_mm + 2 x surface clearance = %g mm",
+                                  smallest, da + 2.0 * clear * d0);
+    lasr_mix mix = {
+        .cement_kg_m3 = lasr_scn_num(s, "mesostructure.cement_kg_m3"),
+        .water_cement = lasr_scn_num(s, "mesostructure.water_cement_ratio"),
+        .air_fraction = lasr_scn_num(s, "mesostructure.air_fraction"),
+        .rho_cement = lasr_scn_num(s, "mesostructure.cement_density_kg_m3"),
+        .rho_water = 1000.0,
+        .d_min = d0, .d_max = da,
+        .fuller_n = lasr_scn_num(s, "mesostructure.fuller_exponent"),
+    };
+    double va = lasr_mix_aggregate_fraction(&mix);
+    if (!(va > 0.0))
+        return lasr_scn_key_error(ctx, s, "mesostructure.cement_kg_m3",
+                                  "the mix leaves no room for aggregate: v_a = 1 - c/rho_c - w/rho_w "
+                                  "- air = %g",
+                                  va);
+    return LASR_OK;
+}

@@ -1,0 +1,21 @@
+/* keys_run.c — scenario keys of the run as a whole: physics switches, time, output. */
+#include "lasr/schema.h"
+#include <math.h>
+
+const lasr_key_def lasr_keys_run[] = {
+    {"physics.mechanics", LASR_T_ENUM, "elastic", 0, 0, 0, "", "none|elastic|ldpm",
+     "mechanics of the scene: none (chemistry only, no mesh), elastic facets, or the full LDPM facet law"},
+    {"physics.chemistry", LASR_T_BOOL, "true", 0, 0, 0, "", NULL,
+     "integrate the ASR chemistry (false: mechanics only, e.g. imposed eigenstrain)"},
+    {"time.end_days", LASR_T_DOUBLE, "365", 0, 1e6, LASR_KEY_MIN_EXCLUSIVE, "day", NULL,
+     "simulated duration"},
+    {"time.output_interval_days", LASR_T_DOUBLE, "7", 0, 1e6, LASR_KEY_MIN_EXCLUSIVE, "day", NULL,
+     "interval between output rows of series.csv (the end time is always written)"},
+    {"output.fields", LASR_T_BOOL, "true", 0, 0, 0, "", NULL,
+     "write per-step fields to result.h5/result.xdmf (false: series and summary only)"},
+    {"output.field_every", LASR_T_INT, "1", 1, 1e9, 0, "", NULL,
+     "write fields every N-th output time"},
+    {"output.plot", LASR_T_BOOL, "true", 0, 0, 0, "", NULL,
+     "draw series.png with gnuplot when gnuplot is installed (series.gp is always written)"},
+    {NULL, 0, NULL, 0, 0, 0, NULL, NULL, NULL},
+};
