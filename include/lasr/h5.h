@@ -1,0 +1,38 @@
+/* h5.h — HDF5 output helpers: every dataset carries a "units" attribute.
+ * A file is written as "<path>.tmp" and renamed into place by lasr_h5_close(), so a
+ * crash never leaves a half-written file under the final name. */
+#ifndef LASR_H5_H
+#define LASR_H5_H
+
+#include <stdint.h>
+#include "lasr/context.h"
+#include "lasr/mesh.h"
+
+typedef struct lasr_h5 lasr_h5;
+
+int lasr_h5_create(lasr_ctx *ctx, const char *path, lasr_h5 **out);
+/* Flush, close and rename into place. */
+int lasr_h5_close(lasr_ctx *ctx, lasr_h5 **h5);
+/* Close and delete the temporary file (error path). NULL-safe. */
+void lasr_h5_abort(lasr_h5 **h5);
+/* Datasets (intermediate groups are created): rank 1 or 2, dims[0] rows × dims[1]. */
+int lasr_h5_write_f64(lasr_ctx *ctx, lasr_h5 *h5, const char *dset, int rank,
+                      const int64_t *dims, const double *data, const char *units);
+int lasr_h5_write_i64(lasr_ctx *ctx, lasr_h5 *h5, const char *dset, int rank,
+                      const int64_t *dims, const int64_t *data, const char *units);
+int lasr_h5_write_u8(lasr_ctx *ctx, lasr_h5 *h5, const char *dset, int64_t n,
+                     const uint8_t *data, const char *units);
+/* String attribute on a group or dataset (created if missing for groups). */
+int lasr_h5_attr_str(lasr_ctx *ctx, lasr_h5 *h5, const char *obj, const char *name,
+                     const char *value);
+int lasr_h5_attr_f64(lasr_ctx *ctx, lasr_h5 *h5, const char *obj, const char *name, double value);
+
+/* The mesh under /mesh (layout documented in io/h5_mesh.c and README.md):
+ *   /mesh/particles/{x, diameter, boundary, surface, cell_volume}
+ *   /mesh/tets/nodes
+ *   /mesh/facets/{nodes, tet, vertices, area, area_vector, centroid, n, m, l, length,
+ *                 volume_i, volume_j, triangles}
+ * `with_facet_detail` = 0 writes only what ParaView needs (vertices, triangles, area). */
+int lasr_h5_write_mesh(lasr_ctx *ctx, lasr_h5 *h5, const lasr_mesh *m, int with_facet_detail);
+
+#endif

@@ -1,0 +1,36 @@
+/* run.h — the scene runners behind `lasr run` and `lasr study`.
+ *
+ * The app validates the scenario and prepares the (empty, new) output folder; a runner
+ * computes, writes its own series.csv / result.h5 / result.xdmf into `outdir`, and fills
+ * `sum` with its keys (n_*, final.*, stats.*, elastic.*) and `t` with stage timings.
+ * The app then adds status, message, lasr_version, scenario, wall_s, timings and
+ * writes summary.json.  On LASR_ERR_NUMERIC the runner leaves what it wrote valid.
+ */
+#ifndef LASR_RUN_H
+#define LASR_RUN_H
+
+#include "lasr/context.h"
+#include "lasr/progress.h"
+#include "lasr/scenario.h"
+#include "lasr/summary.h"
+#include "lasr/timings.h"
+
+/* physics.mechanics = none: chemistry only, no mesh (src/couple/run_chem.c). */
+int lasr_run_chemistry(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir,
+                       lasr_summary *sum, lasr_timings *t, lasr_progress *p);
+/* physics.mechanics = elastic without chemistry (src/couple/run_mech.c). */
+int lasr_run_mechanics(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir,
+                       lasr_summary *sum, lasr_timings *t, lasr_progress *p);
+/* `lasr study` of a chemistry-only scene (src/couple/study_chem.c): study.csv + plot. */
+int lasr_study_chemistry(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir,
+                         lasr_summary *sum, lasr_timings *t, lasr_progress *p);
+
+/* Build the geometry configuration of a scenario (src/couple/scene.c). */
+struct lasr_geom_config;
+void lasr_scene_geom_config(const lasr_scenario *s, struct lasr_geom_config *cfg);
+/* Generate (or read, mesostructure.source) the mesh of a scenario (src/couple/scene.c). */
+struct lasr_mesh;
+int lasr_scene_mesh(lasr_ctx *ctx, const lasr_scenario *s, lasr_timings *t,
+                    struct lasr_mesh **out);
+
+#endif
