@@ -17,6 +17,7 @@
 #ifndef LASR_SCHEMA_H
 #define LASR_SCHEMA_H
 
+#include <stddef.h>
 #include <stdint.h>
 
 typedef enum {

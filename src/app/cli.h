@@ -1,0 +1,40 @@
+/* cli.h — parsed command line shared by the subcommands of the lasr executable. */
+#ifndef LASR_APP_CLI_H
+#define LASR_APP_CLI_H
+
+#include "lasr/context.h"
+#include "lasr/progress.h"
+
+#define LASR_MAX_SET 256
+
+typedef struct lasr_cli {
+    const char *command;   /* "run", "check", ... */
+    const char *input;     /* SCENARIO.yaml (or MODEL for describe) */
+    const char *outdir;    /* -o DIR, NULL if not given */
+    const char *restart;   /* --restart DIR */
+    int n_set;
+    char *set[LASR_MAX_SET];
+    int force, quiet;
+    lasr_progress_mode progress;
+} lasr_cli;
+
+/* Each returns a process exit code (0, 2, 3 or 4) and prints its own errors. */
+int lasr_cmd_check(lasr_ctx *ctx, const lasr_cli *cli);
+int lasr_cmd_mesh(lasr_ctx *ctx, const lasr_cli *cli);
+int lasr_cmd_describe(lasr_ctx *ctx, const lasr_cli *cli);
+int lasr_cmd_run(lasr_ctx *ctx, const lasr_cli *cli);
+int lasr_cmd_study(lasr_ctx *ctx, const lasr_cli *cli);
+
+/* Print ctx->message once on stderr as "lasr: error: ..." and return the exit code of rc. */
+int lasr_cli_fail(lasr_ctx *ctx, int rc);
+
+/* Output folder: cli->outdir or out/<scenario-name>.  Refuses (LASR_ERR_INPUT) a folder
+ * that holds a finished run (summary.json) unless --force; creates it (mkdir -p).
+ * Call only after all input is validated, so that bad input writes nothing. */
+int lasr_outdir_prepare(lasr_ctx *ctx, const lasr_cli *cli, const char *scenario_name, char *dir,
+                        size_t size);
+/* Check, without creating anything, that the output folder may be used. */
+int lasr_outdir_check(lasr_ctx *ctx, const lasr_cli *cli, const char *scenario_name, char *dir,
+                      size_t size);
+
+#endif

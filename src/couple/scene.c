@@ -1,0 +1,56 @@
+/* scene.c — from a validated scenario to the mesostructure of the scene: the geometry
+ * configuration (specimen, mix, placement) and the mesh, generated or read from a
+ * pre-processor set (mesostructure.source, relative to the scenario file). */
+#include "lasr/run.h"
+#include "lasr/geom.h"
+
+#include <stdio.h>
+#include <string.h>
+
+void lasr_scene_geom_config(const lasr_scenario *s, lasr_geom_config *cfg)
+{
+    memset(cfg, 0, sizeof *cfg);
+    const char *shape = lasr_scn_str(s, "specimen.shape");
+    if (strcmp(shape, "cylinder") == 0) {
+        cfg->specimen.shape = LASR_SHAPE_CYLINDER;
+        cfg->specimen.diameter = lasr_scn_num(s, "specimen.diameter_mm");
+        cfg->specimen.height = lasr_scn_num(s, "specimen.height_mm");
+    } else {
+        cfg->specimen.shape = LASR_SHAPE_PRISM;
+        lasr_scn_vec3(s, "specimen.size_mm", cfg->specimen.size);
+    }
+    cfg->mix.cement_kg_m3 = lasr_scn_num(s, "mesostructure.cement_kg_m3");
+    cfg->mix.water_cement = lasr_scn_num(s, "mesostructure.water_cement_ratio");
+    cfg->mix.air_fraction = lasr_scn_num(s, "mesostructure.air_fraction");
+    cfg->mix.rho_cement = lasr_scn_num(s, "mesostructure.cement_density_kg_m3");
+    cfg->mix.rho_water = 1000.0;
+    cfg->mix.d_min = lasr_scn_num(s, "mesostructure.d_min_mm");
+    cfg->mix.d_max = lasr_scn_num(s, "mesostructure.d_max_mm");
+    cfg->mix.fuller_n = lasr_scn_num(s, "mesostructure.fuller_exponent");
+    cfg->seed = (uint64_t)lasr_scn_int(s, "mesostructure.seed");
+    cfg->gap_kappa = lasr_scn_num(s, "mesostructure.placement_gap");
+    cfg->surface_clearance = lasr_scn_num(s, "mesostructure.surface_clearance");
+    cfg->boundary_spacing = lasr_scn_num(s, "mesostructure.boundary_spacing");
+    cfg->max_attempts_per_particle = lasr_scn_int(s, "mesostructure.max_attempts");
+}
+
+int lasr_scene_mesh(lasr_ctx *ctx, const lasr_scenario *s, lasr_timings *t, lasr_mesh **out)
+{
+    if (lasr_scn_is_set(s, "mesostructure.source")) {
+        const char *src = lasr_scn_str(s, "mesostructure.source");
+        char prefix[4096];
+        const char *path = lasr_scn_path(s);
+        const char *slash = strrchr(path, '/');
+        if (src[0] == '/' || !slash)
+            snprintf(prefix, sizeof prefix, "%s", src);
+        else
+            snprintf(prefix, sizeof prefix, "%.*s/%s", (int)(slash - path), path, src);
+        double t0 = lasr_wtime();
+        int rc = lasr_mesh_read_preprocessor(ctx, prefix, lasr_scn_num(s, "mesostructure.d_min_mm"), out);
+        lasr_timings_add(t, "tessellation", lasr_wtime() - t0);
+        return rc;
+    }
+    lasr_geom_config cfg;
+    lasr_scene_geom_config(s, &cfg);
+    return lasr_mesh_generate(ctx, &cfg, t, out);
+}

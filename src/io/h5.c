@@ -1,0 +1,188 @@
+/* h5.c — HDF5 file helpers (h5.h): datasets with a "units" attribute, intermediate
+ * groups created on demand, write-to-temporary-then-rename.  HDF5's own error stack
+ * printing is off (context.c); failures come back as LASR_ERR_IO naming the dataset. */
+#include "lasr/h5.h"
+
+#include <hdf5.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+struct lasr_h5 {
+    hid_t file;
+    char path[4096];
+    char tmp[4200];
+};
+
+int lasr_h5_create(lasr_ctx *ctx, const char *path, lasr_h5 **out)
+{
+    lasr_h5 *h = calloc(1, sizeof *h);
+    if (!h)
+        return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
+    snprintf(h->path, sizeof h->path, "%s", path);
+    snprintf(h->tmp, sizeof h->tmp, "%s.tmp", path);
+    h->file = H5Fcreate(h->tmp, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    if (h->file < 0) {
+        free(h);
+        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot create the HDF5 file", path);
+    }
+    *out = h;
+    return LASR_OK;
+}
+
+int lasr_h5_close(lasr_ctx *ctx, lasr_h5 **hp)
+{
+    if (!hp || !*hp)
+        return LASR_OK;
+    lasr_h5 *h = *hp;
+    int bad = H5Fflush(h->file, H5F_SCOPE_GLOBAL) < 0;
+    bad |= H5Fclose(h->file) < 0;
+    int rc = LASR_OK;
+    if (bad || rename(h->tmp, h->path) != 0) {
+        unlink(h->tmp);
+        rc = lasr_error(ctx, LASR_ERR_IO, "%s: cannot finish writing the HDF5 file (disk full?)", h->path);
+    }
+    free(h);
+    *hp = NULL;
+    return rc;
+}
+
+void lasr_h5_abort(lasr_h5 **hp)
+{
+    if (!hp || !*hp)
+        return;
+    H5Fclose((*hp)->file);
+    unlink((*hp)->tmp);
+    free(*hp);
+    *hp = NULL;
+}
+
+/* Create every group on the way to the last component of `path`. */
+static int make_parents(hid_t file, const char *path)
+{
+    char buf[2048];
+    snprintf(buf, sizeof buf, "%s", path);
+    for (char *p = buf + 1; *p; p++) {
+        if (*p != '/')
+            continue;
+        *p = '\0';
+        htri_t e = H5Lexists(file, buf, H5P_DEFAULT);
+        if (e < 0)
+            return -1;
+        if (!e) {
+            hid_t g = H5Gcreate2(file, buf, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+            if (g < 0)
+                return -1;
+            H5Gclose(g);
+        }
+        *p = '/';
+    }
+    return 0;
+}
+
+static int set_str_attr(hid_t obj, const char *name, const char *value)
+{
+    hid_t type = H5Tcopy(H5T_C_S1);
+    H5Tset_size(type, strlen(value) + 1);
+    hid_t space = H5Screate(H5S_SCALAR);
+    if (H5Aexists(obj, name) > 0)
+        H5Adelete(obj, name);
+    hid_t a = H5Acreate2(obj, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
+    int bad = a < 0 || H5Awrite(a, type, value) < 0;
+    if (a >= 0)
+        H5Aclose(a);
+    H5Sclose(space);
+    H5Tclose(type);
+    return bad ? -1 : 0;
+}
+
+static int write_dataset(lasr_ctx *ctx, lasr_h5 *h, const char *dset, int rank, const int64_t *dims,
+                         hid_t mem_type, hid_t file_type, const void *data, const char *units)
+{
+    hsize_t hd[2] = {(hsize_t)dims[0], rank > 1 ? (hsize_t)dims[1] : 1};
+    if (make_parents(h->file, dset) < 0)
+        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot create groups for %s", h->path, dset);
+    hid_t space = H5Screate_simple(rank, hd, NULL);
+    hid_t plist = H5Pcreate(H5P_DATASET_CREATE);
+    /* Chunked + deflate for large arrays keeps mesh files small; tiny ones stay contiguous. */
+    if (hd[0] * hd[1] > 4096) {
+        hsize_t chunk[2] = {hd[0] < 65536 ? hd[0] : 65536, hd[1]};
+        H5Pset_chunk(plist, rank, chunk);
+        H5Pset_deflate(plist, 1);
+    }
+    hid_t d = H5Dcreate2(h->file, dset, file_type, space, H5P_DEFAULT, plist, H5P_DEFAULT);
+    int bad = d < 0;
+    if (!bad && hd[0] * hd[1] > 0)
+        bad = H5Dwrite(d, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0;
+    if (!bad && units)
+        bad = set_str_attr(d, "units", units) < 0;
+    if (d >= 0)
+        H5Dclose(d);
+    H5Pclose(plist);
+    H5Sclose(space);
+    if (bad)
+        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot write dataset %s (disk full?)", h->path, dset);
+    return LASR_OK;
+}
+
+int lasr_h5_write_f64(lasr_ctx *ctx, lasr_h5 *h, const char *dset, int rank, const int64_t *dims,
+                      const double *data, const char *units)
+{
+    return write_dataset(ctx, h, dset, rank, dims, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, data, units);
+}
+
+int lasr_h5_write_i64(lasr_ctx *ctx, lasr_h5 *h, const char *dset, int rank, const int64_t *dims,
+                      const int64_t *data, const char *units)
+{
+    return write_dataset(ctx, h, dset, rank, dims, H5T_NATIVE_INT64, H5T_STD_I64LE, data, units);
+}
+
+int lasr_h5_write_u8(lasr_ctx *ctx, lasr_h5 *h, const char *dset, int64_t n, const uint8_t *data,
+                     const char *units)
+{
+    return write_dataset(ctx, h, dset, 1, &n, H5T_NATIVE_UINT8, H5T_STD_U8LE, data, units);
+}
+
+static hid_t open_or_create_group(hid_t file, const char *obj)
+{
+    if (strcmp(obj, "/") == 0)
+        return H5Gopen2(file, "/", H5P_DEFAULT);
+    htri_t e = H5Lexists(file, obj, H5P_DEFAULT);
+    if (e > 0)
+        return H5Oopen(file, obj, H5P_DEFAULT);
+    char probe[1100];
+    snprintf(probe, sizeof probe, "%s/x", obj);
+    if (make_parents(file, probe) < 0)
+        return -1;
+    return H5Oopen(file, obj, H5P_DEFAULT);
+}
+
+int lasr_h5_attr_str(lasr_ctx *ctx, lasr_h5 *h, const char *obj, const char *name, const char *value)
+{
+    hid_t o = open_or_create_group(h->file, obj);
+    int bad = o < 0 || set_str_attr(o, name, value) < 0;
+    if (o >= 0)
+        H5Oclose(o);
+    return bad ? lasr_error(ctx, LASR_ERR_IO, "%s: cannot write attribute %s of %s", h->path, name, obj)
+               : LASR_OK;
+}
+
+int lasr_h5_attr_f64(lasr_ctx *ctx, lasr_h5 *h, const char *obj, const char *name, double value)
+{
+    hid_t o = open_or_create_group(h->file, obj);
+    int bad = o < 0;
+    if (!bad) {
+        hid_t space = H5Screate(H5S_SCALAR);
+        if (H5Aexists(o, name) > 0)
+            H5Adelete(o, name);
+        hid_t a = H5Acreate2(o, name, H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT);
+        bad = a < 0 || H5Awrite(a, H5T_NATIVE_DOUBLE, &value) < 0;
+        if (a >= 0)
+            H5Aclose(a);
+        H5Sclose(space);
+        H5Oclose(o);
+    }
+    return bad ? lasr_error(ctx, LASR_ERR_IO, "%s: cannot write attribute %s of %s", h->path, name, obj)
+               : LASR_OK;
+}
