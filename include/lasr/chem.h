@@ -1,0 +1,75 @@
+/* chem.h — the chemistry module: environment histories and the CVODE integrator of
+ * the per-aggregate ASR state (asr.md §2–3, §8).
+ *
+ * The environment turns the scenario's temperature and humidity histories into
+ * (T in K, h) at any time, and lists the breakpoints of table histories, where the
+ * right-hand side has a kink: the integrator stops exactly there (CVodeSetStopTime) and
+ * restarts its BDF history.  The integrator holds one CVODE instance over all
+ * aggregates (BDF + Newton, analytic block-diagonal Jacobian, constraints y ≥ 0, vector
+ * absolute tolerance from the model) and stops exactly at every requested output time.
+ * Chemistry knows nothing of mechanics: the coupling reads ΔD through lasr_chem_observe.
+ */
+#ifndef LASR_CHEM_H
+#define LASR_CHEM_H
+
+#include <stdint.h>
+#include "lasr/asr_model.h"
+#include "lasr/context.h"
+#include "lasr/schema.h"
+
+/* ---- environment ----------------------------------------------------------------- */
+
+typedef struct lasr_env lasr_env;
+
+/* T: temperature history in °C (T_offset_K = 273.15) or in K (T_offset_K = 0);
+ * h: relative humidity history.  The histories are copied (table arrays included). */
+int lasr_env_create(lasr_ctx *ctx, const lasr_history *T, double T_offset_K,
+                    const lasr_history *h, lasr_env **out);
+void lasr_env_destroy(lasr_env **env);
+void lasr_env_at(const lasr_env *env, double t_days, lasr_asr_env *out);
+/* The first breakpoint strictly after t (days), or INFINITY. */
+double lasr_env_next_break(const lasr_env *env, double t_days);
+
+/* ---- integrator ------------------------------------------------------------------ */
+
+typedef enum {
+    LASR_CHEM_JAC_BLOCK = 0, /* exact b×b block inverse in a custom SUNLinearSolver */
+    LASR_CHEM_JAC_KLU = 1    /* SUNSparseMatrix (CSC, fixed pattern) + SUNLinSol_KLU (AMD) */
+} lasr_chem_jacobian;
+
+typedef struct lasr_chem_config {
+    const lasr_asr_ops *ops;
+    const void *par;          /* the model's parameters (borrowed) */
+    double rtol;              /* CVODE relative tolerance */
+    double atol;              /* absolute tolerance on the normalised states */
+    double max_step_days;     /* CVodeSetMaxStep; <= 0: no limit */
+    lasr_chem_jacobian jacobian;
+    int64_t max_steps;        /* CVodeSetMaxNumSteps per output interval; <= 0: 100000 */
+} lasr_chem_config;
+
+typedef struct lasr_chem_stats {
+    long nst, nfe, nni, ncfn, netf, nsetups, njev, nreinit;
+} lasr_chem_stats;
+
+typedef struct lasr_chem lasr_chem;
+
+/* n aggregates of diameters D (mm, copied).  env is borrowed. */
+int lasr_chem_create(lasr_ctx *ctx, const lasr_chem_config *cfg, const lasr_env *env, int64_t n,
+                     const double *D, lasr_chem **out);
+void lasr_chem_destroy(lasr_chem **c);
+/* Advance to t_out (days, > current time), stopping at breakpoints on the way.
+ * A CVODE failure returns LASR_ERR_NUMERIC with the flag name and the time; the state
+ * then holds the last successful time. */
+int lasr_chem_advance(lasr_ctx *ctx, lasr_chem *c, double t_out);
+double lasr_chem_time(const lasr_chem *c);
+int64_t lasr_chem_n(const lasr_chem *c);
+int lasr_chem_n_state(const lasr_chem *c);
+/* The state array (n × n_state, aggregate after aggregate). */
+const double *lasr_chem_state(const lasr_chem *c);
+/* Per-aggregate reaction degree, imbibed water (kg) and ΔD (mm) at the current time;
+ * any output may be NULL. */
+void lasr_chem_observe(const lasr_chem *c, double *alpha, double *M_kg, double *dD_mm);
+/* Statistics accumulated over all restarts. */
+void lasr_chem_get_stats(const lasr_chem *c, lasr_chem_stats *st);
+
+#endif

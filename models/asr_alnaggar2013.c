@@ -1,0 +1,416 @@
+/* asr_alnaggar2013.c — ASR kinetics per aggregate (Alnaggar, Cusatis & Di Luzio 2013,
+ * Cem. Concr. Compos. 41:45–59, on Bažant & Steffens 2000, Cem. Concr. Res. 30:419–428;
+ * the seed paper §2.2 Eqs. 4–6; design notes asr.md).
+ *
+ * State per aggregate of diameter D (mm):
+ *   s  the reaction clock, ds/dt = 6k = 24 G a(T) w(h) / D², s(0) = 0, capped at 1.
+ *      G = a_z0 κ_z w_e (mm²/day) at T0, a(T) = exp(E_az/R (1/T0 − 1/T)), w(h) = g(h) if
+ *      asr.humidity_on_front else 1.  The front ζ = 2z/D follows in closed form from the
+ *      exact invariant (1 − ζ)²(1 + 2ζ) = s: ζ(s) = 1/2 + cos((arccos(2s − 1) − 2π)/3).
+ *      Integrating s, not ζ: dζ/dt = −k/[ζ(1 − ζ)] is singular at both ends and CVODE
+ *      silently leaves [0, 1] (reference/asr.md §1.2).
+ *   m  the imbibed water normalised by its scale, m = M_i/(K_i0 D³), so that one absolute
+ *      tolerance means the same for every size (M_i ∝ D³ spans ×1000 over a grading):
+ *      dm/dt = r(T) exp(−η K_i0 D³ m) [κ_a f(T) g(h) α(s) − m]        (seed Eq. 5)
+ *      r(T) = (C_i0/δ²) exp(E_ci/R (1/T0 − 1/T)), α = 1 − ζ³, f(T) = exp(E_ai/R (1/T0 − 1/T)).
+ *      η multiplies the mass M_i in kg, as the seed writes it, so η·M_i ∝ D³: large
+ *      aggregates imbibe more slowly when η > 0 (the units trap of reference/asr.md §1.3;
+ *      default η = 0).  With asr.imbibition = equilibrium (the δ → 0 limit) m = M_∞/(K_i0 D³)
+ *      is algebraic and the state is s alone.
+ *   Water release when M_∞ drops (drying below the humidity threshold, cooling with
+ *   E_ai > 0) is allowed: the seed equation gives a negative rate and we keep it (gel that
+ *   loses water shrinks); with the default E_ai = 0 only a humidity drop releases water.
+ * Gel mass (Eq. 4): M_g = κ_a (πD³/6) α c_s m_g/m_s, κ_a = clamp((c_a − c_a0)/(c_a1 − c_a0), 0, 1).
+ * Diameter increase (Eq. 6): ΔD = (D³ + 6 M_i/(π ρ_w))^(1/3) − D, evaluated as
+ *   D·expm1(log1p(V_w/V)/3) so that tiny water volumes keep their digits.
+ * Facet eigenstrain (asr.md §4): ε_N⁰ = ⟨ΔD_1/2 + ΔD_2/2 − δ_c⟩₊ / ℓ.
+ * Humidity law g(h): threshold ⟨(h − h0)/(1 − h0)⟩₊^p, or power h^m for h ≥ h0 and 0 below.
+ * Extension beyond the seed: E_ci/R (asr.imbibition_activation_K) lets the imbibition rate
+ * follow Arrhenius like the front; 0 recovers the seed.
+ *
+ * Jacobian block per aggregate (rows ṡ, ṁ; columns s, m):
+ *   [ 0                          0                               ]
+ *   [ r e^{−ηₘm} cap dα/ds       −r e^{−ηₘm} (1 + ηₘ(cap α − m)) ]   cap = κ_a f g, ηₘ = η K_i0 D³
+ * with dα/ds = ζ/(2(1 − ζ)) (clipped at 1e8 near s = 0, where α ∝ √s).
+ *
+ * Default parameters — CALIBRATED BY THIS PROJECT (the 2013 table could not be read), see
+ * models/README.md for the procedure and what they reproduce.  Targets (asr.md §5) for the
+ * concrete prism test scene scenarios/chem_ctp_38C.yaml (38 °C, RH 1, 5.25 kg/m³ alkali,
+ * Fuller 4–16 mm, 420 kg/m³ cement): no measurable free expansion (eps_free_est < 1e-4) in
+ * the first four weeks, an S-shaped curve, 0.1–0.3 % free linear expansion after one year,
+ * none at or below 3 kg/m³.  The values are the defaults of the key table below.
+ */
+#include "asr_alnaggar2013.h"
+
+#include <math.h>
+#include <stddef.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Calibrated defaults: keep README.md in step with these strings. */
+const lasr_key_def lasr_keys_asr_alnaggar2013[] = {
+    {"asr.reference_temperature_K", LASR_T_DOUBLE, "311.15", 200, 500, 0, "K", NULL,
+     "reference temperature T0 of the Arrhenius factors (311.15 K = 38 degC)"},
+    {"asr.front_diffusivity_mm2_day", LASR_T_DOUBLE, "0.02", 0, 1e6, LASR_KEY_MIN_EXCLUSIVE,
+     "mm2/day", NULL,
+     "front group a_z0*kappa_z*w_e at T0, h = 1; completion time of size D is D^2/(24 group)"},
+    {"asr.front_activation_K", LASR_T_DOUBLE, "5400", 0, 1e5, 0, "K", NULL,
+     "E_az/R of the front diffusivity (5400 K: Larive/Ulm characteristic time)"},
+    {"asr.imbibition_diffusivity_mm2_day", LASR_T_DOUBLE, "0.02", 0, 1e9, LASR_KEY_MIN_EXCLUSIVE,
+     "mm2/day", NULL, "imbibition diffusivity C_i0; the imbibition rate is C_i0/delta^2"},
+    {"asr.imbibition_length_mm", LASR_T_DOUBLE, "1", 0, 1e4, LASR_KEY_MIN_EXCLUSIVE, "mm", NULL,
+     "imbibition length delta"},
+    {"asr.imbibition_activation_K", LASR_T_DOUBLE, "5400", 0, 1e5, 0, "K", NULL,
+     "Arrhenius E/R on C_i0 (project extension; 0 = the seed's temperature-independent rate)"},
+    {"asr.water_capacity_kg_m3", LASR_T_DOUBLE, "12", 0, 1e4, 0, "kg/m3", NULL,
+     "K_i0: imbibed water at full reaction and kappa_a = 1 per unit D^3 (kg per m3 of D^3)"},
+    {"asr.capacity_activation_K", LASR_T_DOUBLE, "0", 0, 1e5, 0, "K", NULL,
+     "E_ai/R of f(T) on the water capacity (0: ultimate expansion independent of T, as Larive)"},
+    {"asr.eta_per_kg", LASR_T_DOUBLE, "0", 0, 1e12, 0, "1/kg", NULL,
+     "eta: imbibition-rate decay exp(-eta M_i), M_i in kg (eta M_i grows like D^3)"},
+    {"asr.silica_kg_m3", LASR_T_DOUBLE, "50", 0, 3000, 0, "kg/m3", NULL,
+     "reactive silica c_s per aggregate volume (enters the reported gel mass only)"},
+    {"asr.alkali_threshold_kg_m3", LASR_T_DOUBLE, "3", 0, 100, 0, "kg/m3", NULL,
+     "c_a0: no gel at or below this alkali content (Na2Oeq per m3 of concrete)"},
+    {"asr.alkali_saturation_kg_m3", LASR_T_DOUBLE, "6", 0, 100, LASR_KEY_MIN_EXCLUSIVE, "kg/m3",
+     NULL, "c_a1: kappa_a = 1 at or above this alkali content"},
+    {"asr.itz_accommodation_mm", LASR_T_DOUBLE, "0.02", 0, 10, 0, "mm", NULL,
+     "delta_c: diameter increase the ITZ porosity absorbs before a particle pushes (facet rule)"},
+    {"asr.humidity_law", LASR_T_ENUM, "threshold", 0, 0, 0, "", "threshold|power",
+     "g(h): threshold <(h-h0)/(1-h0)>^p, or power h^m for h >= h0 (0 below)"},
+    {"asr.humidity_threshold", LASR_T_DOUBLE, "0.8", 0, 1, LASR_KEY_MAX_EXCLUSIVE, "-", NULL,
+     "h0: no imbibition (and no front progress) below this relative humidity"},
+    {"asr.humidity_exponent", LASR_T_DOUBLE, "1", 0, 20, 0, "-", NULL,
+     "exponent p (threshold law) or m (power law)"},
+    {"asr.humidity_on_front", LASR_T_BOOL, "true", 0, 0, 0, "", NULL,
+     "the front rate w_e also scales with g(h) (false: the front ignores humidity)"},
+    {"asr.imbibition", LASR_T_ENUM, "ode", 0, 0, 0, "", "ode|equilibrium",
+     "ode: seed Eq. 5; equilibrium: M_i = M_inf (the quasi-static limit delta -> 0)"},
+    {NULL, 0, NULL, 0, 0, 0, NULL, NULL, NULL},
+};
+
+static const struct {
+    const char *key;
+    size_t off;
+    double scale; /* key unit → internal unit */
+} num_fields[] = {
+    {"asr.reference_temperature_K", offsetof(lasr_asr_alnaggar_params, T0_K), 1.0},
+    {"asr.front_diffusivity_mm2_day", offsetof(lasr_asr_alnaggar_params, front_group), 1.0},
+    {"asr.front_activation_K", offsetof(lasr_asr_alnaggar_params, front_EoR), 1.0},
+    {"asr.imbibition_diffusivity_mm2_day", offsetof(lasr_asr_alnaggar_params, Ci0), 1.0},
+    {"asr.imbibition_length_mm", offsetof(lasr_asr_alnaggar_params, delta), 1.0},
+    {"asr.imbibition_activation_K", offsetof(lasr_asr_alnaggar_params, imbibition_EoR), 1.0},
+    /* kg per m³ of D³ → kg/mm³ */
+    {"asr.water_capacity_kg_m3", offsetof(lasr_asr_alnaggar_params, K_i0), 1e-9},
+    {"asr.capacity_activation_K", offsetof(lasr_asr_alnaggar_params, capacity_EoR), 1.0},
+    {"asr.eta_per_kg", offsetof(lasr_asr_alnaggar_params, eta), 1.0},
+    {"asr.silica_kg_m3", offsetof(lasr_asr_alnaggar_params, c_s), 1.0},
+    {"asr.alkali_threshold_kg_m3", offsetof(lasr_asr_alnaggar_params, c_a0), 1.0},
+    {"asr.alkali_saturation_kg_m3", offsetof(lasr_asr_alnaggar_params, c_a1), 1.0},
+    {"asr.itz_accommodation_mm", offsetof(lasr_asr_alnaggar_params, delta_c), 1.0},
+    {"asr.humidity_threshold", offsetof(lasr_asr_alnaggar_params, h0), 1.0},
+    {"asr.humidity_exponent", offsetof(lasr_asr_alnaggar_params, h_exponent), 1.0},
+};
+#define N_NUM_FIELDS (sizeof num_fields / sizeof num_fields[0])
+
+int lasr_asr_alnaggar_set_num(lasr_asr_alnaggar_params *p, const char *key, double v)
+{
+    for (size_t i = 0; i < N_NUM_FIELDS; i++)
+        if (strcmp(num_fields[i].key, key) == 0) {
+            *(double *)((char *)p + num_fields[i].off) = v * num_fields[i].scale;
+            return 0;
+        }
+    return -1;
+}
+
+int lasr_asr_alnaggar_set_choice(lasr_asr_alnaggar_params *p, const char *key, const char *v)
+{
+    if (strcmp(key, "asr.humidity_law") == 0) {
+        if (strcmp(v, "threshold") == 0)
+            p->humidity_law = LASR_HUMIDITY_THRESHOLD;
+        else if (strcmp(v, "power") == 0)
+            p->humidity_law = LASR_HUMIDITY_POWER;
+        else
+            return -1;
+        return 0;
+    }
+    int is_true = strcmp(v, "true") == 0;
+    if (!is_true && strcmp(v, "false") != 0 && strcmp(key, "asr.imbibition") != 0)
+        return -1;
+    if (strcmp(key, "asr.humidity_on_front") == 0) {
+        p->humidity_on_front = is_true;
+        return 0;
+    }
+    if (strcmp(key, "asr.imbibition") == 0) {
+        if (strcmp(v, "ode") == 0)
+            p->quasi_static = 0;
+        else if (strcmp(v, "equilibrium") == 0)
+            p->quasi_static = 1;
+        else
+            return -1;
+        return 0;
+    }
+    return -1;
+}
+
+void lasr_asr_alnaggar_defaults(lasr_asr_alnaggar_params *p)
+{
+    memset(p, 0, sizeof *p);
+    for (const lasr_key_def *k = lasr_keys_asr_alnaggar2013; k->key; k++) {
+        if (k->type == LASR_T_DOUBLE)
+            lasr_asr_alnaggar_set_num(p, k->key, strtod(k->def, NULL));
+        else
+            lasr_asr_alnaggar_set_choice(p, k->key, k->def);
+    }
+    /* The alkali content is a scenario key of its own (asr.alkali_kg_m3, 5.25). */
+    p->c_a = 5.25;
+}
+
+/* ---- closed forms ---------------------------------------------------------------- */
+
+double lasr_asr_zeta(double s)
+{
+    if (s <= 0.0)
+        return 1.0;
+    if (s >= 1.0)
+        return 0.0;
+    if (s < 1e-12)
+        return 1.0 - sqrt(s / 3.0);
+    return 0.5 + cos((acos(2.0 * s - 1.0) - 2.0 * M_PI) / 3.0);
+}
+
+double lasr_asr_one_minus_zeta(double s)
+{
+    if (s <= 0.0)
+        return 0.0;
+    if (s >= 1.0)
+        return 1.0;
+    if (s >= 1e-6)
+        return 1.0 - lasr_asr_zeta(s);
+    /* s = 3u² − 2u³ with u = 1 − ζ: start from the series u ≈ a(1 + a/3), a = √(s/3)
+     * (relative error O(a²) ≤ 4e-7) and take one Newton step (error squared). */
+    double a = sqrt(s / 3.0), u = a * (1.0 + a / 3.0);
+    u -= (3.0 * u * u - 2.0 * u * u * u - s) / (6.0 * u * (1.0 - u));
+    return u;
+}
+
+double lasr_asr_reacted(double s)
+{
+    double u = lasr_asr_one_minus_zeta(s);
+    /* 1 − (1 − u)³ without cancellation */
+    return u * (3.0 - 3.0 * u + u * u);
+}
+
+double lasr_asr_dreacted_ds(double s)
+{
+    if (s >= 1.0)
+        return 0.0;
+    double u = lasr_asr_one_minus_zeta(s);
+    double d = (1.0 - u) / (2.0 * fmax(u, 1e-300));
+    /* α ∝ √s near s = 0: the derivative is unbounded; the Jacobian only steers Newton. */
+    return fmin(d, 1e8);
+}
+
+double lasr_asr_arrhenius(double EoR_K, double T0_K, double T_K)
+{
+    return exp(EoR_K * (1.0 / T0_K - 1.0 / T_K));
+}
+
+double lasr_asr_kappa_a(double c_a, double c_a0, double c_a1)
+{
+    if (c_a <= c_a0)
+        return 0.0;
+    if (c_a >= c_a1)
+        return 1.0;
+    return (c_a - c_a0) / (c_a1 - c_a0);
+}
+
+double lasr_asr_humidity(const lasr_asr_alnaggar_params *p, double h)
+{
+    if (h < p->h0)
+        return 0.0;
+    if (h >= 1.0)
+        return 1.0;
+    if (p->humidity_law == LASR_HUMIDITY_POWER)
+        return pow(h, p->h_exponent);
+    return pow((h - p->h0) / (1.0 - p->h0), p->h_exponent);
+}
+
+static double front_factor(const lasr_asr_alnaggar_params *p, const lasr_asr_env *env)
+{
+    double a = lasr_asr_arrhenius(p->front_EoR, p->T0_K, env->T_K);
+    return p->humidity_on_front ? a * lasr_asr_humidity(p, env->h) : a;
+}
+
+static double capacity_factor(const lasr_asr_alnaggar_params *p, const lasr_asr_env *env)
+{
+    return lasr_asr_kappa_a(p->c_a, p->c_a0, p->c_a1) *
+           lasr_asr_arrhenius(p->capacity_EoR, p->T0_K, env->T_K) * lasr_asr_humidity(p, env->h);
+}
+
+static double imbibition_rate(const lasr_asr_alnaggar_params *p, const lasr_asr_env *env)
+{
+    return p->Ci0 / (p->delta * p->delta) *
+           lasr_asr_arrhenius(p->imbibition_EoR, p->T0_K, env->T_K);
+}
+
+double lasr_asr_clock_rate(const lasr_asr_alnaggar_params *p, double D, const lasr_asr_env *env)
+{
+    return 24.0 * p->front_group / (D * D) * front_factor(p, env);
+}
+
+double lasr_asr_completion_time(const lasr_asr_alnaggar_params *p, double D,
+                                const lasr_asr_env *env)
+{
+    return 1.0 / lasr_asr_clock_rate(p, D, env);
+}
+
+double lasr_asr_capacity_norm(const lasr_asr_alnaggar_params *p, const lasr_asr_env *env,
+                              double s)
+{
+    return capacity_factor(p, env) * lasr_asr_reacted(s);
+}
+
+double lasr_asr_gel_mass(const lasr_asr_alnaggar_params *p, double D, double s)
+{
+    double kappa = lasr_asr_kappa_a(p->c_a, p->c_a0, p->c_a1);
+    /* D³ in mm³ → m³ for c_s in kg/m³ */
+    return kappa * (M_PI / 6.0) * D * D * D * 1e-9 * lasr_asr_reacted(s) * p->c_s *
+           LASR_ASR_GEL_SILICA_RATIO;
+}
+
+double lasr_asr_dD(double D, double M_kg)
+{
+    double x = 6.0 * M_kg / (M_PI * LASR_ASR_RHO_W_KG_MM3 * D * D * D); /* V_w / V */
+    if (!(x > 0.0))
+        return 0.0;
+    return D * expm1(log1p(x) / 3.0);
+}
+
+double lasr_asr_facet_eigenstrain(double dD_i, double dD_j, double delta_c, double ell)
+{
+    double open = 0.5 * dD_i + 0.5 * dD_j - delta_c;
+    return open > 0.0 ? open / ell : 0.0;
+}
+
+/* ---- ops table ------------------------------------------------------------------- */
+
+enum { AUX_CLOCK = 0, AUX_ETA = 1, AUX_MSCALE = 2, N_AUX = 3 };
+
+static int op_n_state(const void *par)
+{
+    return ((const lasr_asr_alnaggar_params *)par)->quasi_static ? 1 : 2;
+}
+
+static void op_prepare(const void *par, int64_t n, const double *D, double *aux)
+{
+    const lasr_asr_alnaggar_params *p = par;
+    for (int64_t i = 0; i < n; i++) {
+        double d = D[i], d3 = d * d * d;
+        aux[N_AUX * i + AUX_CLOCK] = 24.0 * p->front_group / (d * d);
+        aux[N_AUX * i + AUX_ETA] = p->eta * p->K_i0 * d3;
+        aux[N_AUX * i + AUX_MSCALE] = p->K_i0 * d3;
+    }
+}
+
+static void op_initial(const void *par, int64_t n, const double *aux, double *y)
+{
+    (void)aux;
+    int b = op_n_state(par);
+    for (int64_t i = 0; i < b * n; i++)
+        y[i] = 0.0;
+}
+
+static void op_abstol(const void *par, double atol, int64_t n, const double *aux, double *atolv)
+{
+    const lasr_asr_alnaggar_params *p = par;
+    (void)aux;
+    int b = op_n_state(par);
+    /* m is bounded by κ_a f g ≤ κ_a f; scale its tolerance by κ_a so that a weak mix is
+     * resolved as finely, relative to its own water, as a saturated one. */
+    double mscale = fmax(lasr_asr_kappa_a(p->c_a, p->c_a0, p->c_a1), 1e-6);
+    for (int64_t i = 0; i < n; i++) {
+        atolv[b * i] = atol;
+        if (b == 2)
+            atolv[b * i + 1] = atol * mscale;
+    }
+}
+
+static void op_rhs(const void *par, const lasr_asr_env *env, int64_t n, const double *aux,
+                   const double *y, double *ydot)
+{
+    const lasr_asr_alnaggar_params *p = par;
+    double fa = front_factor(p, env);
+    if (p->quasi_static) {
+        for (int64_t i = 0; i < n; i++)
+            ydot[i] = y[i] < 1.0 ? aux[N_AUX * i + AUX_CLOCK] * fa : 0.0;
+        return;
+    }
+    double cap = capacity_factor(p, env), r = imbibition_rate(p, env);
+    int with_eta = p->eta > 0.0;
+    for (int64_t i = 0; i < n; i++) {
+        const double *a = aux + N_AUX * i;
+        double s = y[2 * i], m = y[2 * i + 1];
+        ydot[2 * i] = s < 1.0 ? a[AUX_CLOCK] * fa : 0.0;
+        double drive = cap * lasr_asr_reacted(s) - m;
+        double rate = with_eta ? r * exp(-a[AUX_ETA] * m) : r;
+        ydot[2 * i + 1] = rate * drive;
+    }
+}
+
+static void op_jac(const void *par, const lasr_asr_env *env, int64_t n, const double *aux,
+                   const double *y, double *blk)
+{
+    const lasr_asr_alnaggar_params *p = par;
+    if (p->quasi_static) {
+        for (int64_t i = 0; i < n; i++)
+            blk[i] = 0.0;
+        return;
+    }
+    double cap = capacity_factor(p, env), r = imbibition_rate(p, env);
+    int with_eta = p->eta > 0.0;
+    for (int64_t i = 0; i < n; i++) {
+        const double *a = aux + N_AUX * i;
+        double s = y[2 * i], m = y[2 * i + 1];
+        double rate = with_eta ? r * exp(-a[AUX_ETA] * m) : r;
+        double drive = cap * lasr_asr_reacted(s) - m;
+        double *J = blk + 4 * i;
+        J[0] = 0.0;
+        J[1] = 0.0;
+        J[2] = rate * cap * lasr_asr_dreacted_ds(s);
+        J[3] = -rate * (1.0 + (with_eta ? a[AUX_ETA] * drive : 0.0));
+    }
+}
+
+static void op_observe(const void *par, const lasr_asr_env *env, int64_t n, const double *D,
+                       const double *aux, const double *y, double *alpha, double *M_kg,
+                       double *dD_mm)
+{
+    const lasr_asr_alnaggar_params *p = par;
+    double cap = capacity_factor(p, env);
+    int b = op_n_state(par);
+    for (int64_t i = 0; i < n; i++) {
+        double s = y[b * i];
+        double al = lasr_asr_reacted(s);
+        double m = p->quasi_static ? cap * al : y[b * i + 1];
+        double M = aux[N_AUX * i + AUX_MSCALE] * fmax(m, 0.0);
+        if (alpha)
+            alpha[i] = al;
+        if (M_kg)
+            M_kg[i] = M;
+        if (dD_mm)
+            dD_mm[i] = lasr_asr_dD(D[i], M);
+    }
+}
+
+const lasr_asr_ops lasr_asr_alnaggar2013_ops = {
+    .name = "alnaggar2013",
+    .n_aux = N_AUX,
+    .n_state = op_n_state,
+    .prepare = op_prepare,
+    .initial = op_initial,
+    .abstol = op_abstol,
+    .rhs = op_rhs,
+    .jac = op_jac,
+    .observe = op_observe,
+};
