@@ -60,16 +60,52 @@ double lasr_specimen_volume(const lasr_specimen *s);
 int lasr_mesh_generate(lasr_ctx *ctx, const lasr_geom_config *cfg, lasr_timings *t,
                        lasr_mesh **out);
 
+/* Stages of lasr_mesh_generate, exposed for tests and benchmarks. */
+
+/* Try-and-reject placement of n aggregates of diameters d (largest first) inside the
+ * specimen: centre distance >= (d_i + d_j)/2 + gap_kappa·d0 to every placed one and a
+ * clearance surface_clearance·d0 between each sphere and the specimen surface (d0 =
+ * mix.d_min).  Uniform-grid neighbour search, O(n) overall.  x [3 n] is caller-owned.
+ * One particle rejected more than max_attempts_per_particle times (≤ 0: 100 000)
+ * gives LASR_ERR_INPUT with the achieved and target aggregate volume fractions. */
+int lasr_place_aggregates(lasr_ctx *ctx, const lasr_geom_config *cfg, int64_t n,
+                          const double *d, gsl_rng *rng, double *x);
+
+/* Boundary nodes of the specimen surface at spacing `spacing` (mm): prism vertices,
+ * edge nodes, jittered face grids; cylinder rings on the mantle (the two end rings are
+ * the edge circles) and concentric rings on the end discs.  *x [3 n] and *surface [n]
+ * (LASR_SURF_* bitmask, several bits on edges and vertices) are malloc'ed. */
+int lasr_boundary_nodes(lasr_ctx *ctx, const lasr_specimen *s, double spacing, gsl_rng *rng,
+                        int64_t *n, double **x, uint8_t **surface);
+
+/* Signed volume of the tetrahedron (p0, p1, p2, p3): det(p1−p0, p2−p0, p3−p0)/6. */
+double lasr_tet_volume(const double *p0, const double *p1, const double *p2, const double *p3);
+
 /* Delaunay tetrahedralization of n points (CGAL shim, the only C++ file).
  * *tet (4 per tet, positively oriented) is malloc'ed; caller frees. */
 int lasr_delaunay(lasr_ctx *ctx, int64_t n, const double *x, int64_t *n_tets, int64_t **tet);
 
-/* Fill facets and cell volumes of a mesh whose particles and tets are set. */
+/* Fill facets and cell volumes of a mesh whose particles and tets are set (any old
+ * facet arrays are replaced).  Either orientation of a tet is accepted (the facet
+ * orientation follows it; generated and read meshes are positively oriented); a flat tet,
+ * or two particles overlapping so much that an edge point leaves its edge, is an error.
+ * Sub-volumes V_i = a0·(T − x_i)/3, V_j = a0·(x_j − T)/3 are signed, so V_i + V_j = Aℓ/3
+ * exactly; a0 is oriented by the tet's combinatorics, so interior cells close and the 24
+ * sub-volumes of a tet sum to its volume — except where a facet folded over (a0·n < 0 as
+ * constructed): it is flipped to A = |a0·n| like the pre-processor does and counted in
+ * m->n_folded_facets (tessellate.c). */
 int lasr_tessellate(lasr_ctx *ctx, lasr_mesh *m);
 
 /* Read a FreeCAD/Chrono LDPM pre-processor set "<prefix>-data-particles.dat" (+ tets)
  * and tessellate it with lasr's own code; particles with d = 0 are boundary nodes and
- * get 1.1·d0. */
+ * get 1.1·d0.  Particles are reordered to mesh.h's rule (aggregates first, largest
+ * first, then boundary nodes in file order); m->source_index maps back to the file's
+ * numbering.  The local vertex order of each tet is the file's, so facet f of the
+ * mesh is row f of the pre-processor's facet file (a negatively oriented tet would be
+ * reoriented by swapping its last two vertices, permuting its 12 rows; the reference
+ * files have none).  Surface bits come from the bounding
+ * box faces (tolerance 1e-5 of the box size); a d = 0 node on no box face is marked
+ * LASR_SURF_LATERAL.  Shape LASR_SHAPE_EXTERNAL, volume_specimen = Σ tet volumes. */
 int lasr_mesh_read_preprocessor(lasr_ctx *ctx, const char *prefix, double d0,
                                 lasr_mesh **out);
 

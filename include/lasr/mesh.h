@@ -58,8 +58,11 @@ typedef struct lasr_mesh {
     double *facet_frame;    /* [9 n_facets] n, m, l unit vectors */
     double *facet_length;   /* [n_facets] ℓ = |x_j − x_i|, mm */
     double *facet_vol;      /* [2 n_facets] V_i, V_j, mm³ */
+    int64_t n_folded_facets;/* facets whose gap-midpoint triangle folded over (a0·n < 0 as
+                               constructed) and was flipped to A = |a0·n|; see geom.h */
 
     double *cell_volume;    /* [n_particles] mm³ */
+    int64_t *source_index;  /* [n_particles] index in the file read (external meshes), else NULL */
     double volume_specimen; /* exact specimen volume, mm³ */
 } lasr_mesh;
 

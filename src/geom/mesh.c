@@ -39,6 +39,7 @@ void lasr_mesh_destroy(lasr_mesh **mp)
     free(m->facet_length);
     free(m->facet_vol);
     free(m->cell_volume);
+    free(m->source_index);
     free(m);
     *mp = NULL;
 }
