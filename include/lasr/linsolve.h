@@ -32,6 +32,11 @@ typedef struct lasr_linsolve_stats {
     double t_analyze, t_factor, t_solve; /* seconds */
     double rcond_last;                  /* last reciprocal condition estimate */
     double factor_nnz;                  /* non-zeros of the factor(s) */
+    /* Additions (issue 3): */
+    int64_t refactorizations;           /* factorizations that reused a previous one */
+    double backward_error_last;         /* ‖Ax−b‖∞ / (‖A‖∞‖x‖∞ + ‖b‖∞) of the last checked solve */
+    double residual_last;               /* ‖Ax−b‖₂ / ‖b‖₂ of the last checked solve */
+    double mem_peak;                    /* bytes, peak of the library's own memory counter */
 } lasr_linsolve_stats;
 
 /* kind AUTO picks a backend by the documented rule (see linsolve/auto.c). */
@@ -47,5 +52,36 @@ int lasr_linsolve_solve(lasr_ctx *ctx, lasr_linsolve *ls, const double *b, doubl
 const lasr_linsolve_stats *lasr_linsolve_get_stats(const lasr_linsolve *ls);
 /* Parse "klu" | "cholmod" | "auto"; -1 if unknown. */
 int lasr_linsolve_kind_parse(const char *name);
+
+/* ---- Additions (issue 3) ---------------------------------------------------------
+ * Fill-reducing ordering, set before analyze.  DEFAULT = METIS for both backends
+ * (measured: less fill and faster factorization than AMD on LDPM-like matrices, see
+ * BENCHMARKS.md); AMD is the alternative.  COLAMD is never used (nonsymmetric
+ * ordering on a symmetric matrix). */
+typedef enum {
+    LASR_LINSOLVE_ORDER_DEFAULT = 0,
+    LASR_LINSOLVE_ORDER_AMD = 1,
+    LASR_LINSOLVE_ORDER_METIS = 2
+} lasr_linsolve_ordering;
+int lasr_linsolve_set_ordering(lasr_ctx *ctx, lasr_linsolve *ls, lasr_linsolve_ordering ord);
+/* A factorization whose pivot ratio (min/max |pivot|, the backend's crude rcond) is
+ * below rcond_min is rejected with LASR_ERR_NUMERIC.  Default 1e-12. */
+void lasr_linsolve_set_rcond_min(lasr_linsolve *ls, double rcond_min);
+/* After every solve the normwise backward error ‖Ax−b‖∞/(‖A‖∞‖x‖∞+‖b‖∞) is computed
+ * against the factored matrix (a copy of A is kept for that, nnz doubles + indices) and
+ * a value above `tol` returns LASR_ERR_NUMERIC; x is also checked to be finite.
+ * Default tol 1e-9.  tol <= 0 switches the residual check (and the copy) off; the
+ * finiteness check stays.  Call before analyze to avoid the copy altogether. */
+void lasr_linsolve_set_check(lasr_linsolve *ls, double tol);
+/* Estimate of the 1-norm condition number ‖A‖₁‖A⁻¹‖₁ of the factored matrix
+ * (Hager–Higham estimator: a few solves; a lower bound, usually within a factor 3).
+ * Needs the residual check on (it uses the kept copy of A). */
+int lasr_linsolve_condest(lasr_ctx *ctx, lasr_linsolve *ls, double *cond1);
+/* Normwise backward error and relative 2-norm residual of x for A x = b (A with both
+ * triangles stored).  Either output pointer may be NULL.  b = 0 and x = 0 gives 0. */
+void lasr_csc_residual(const lasr_csc *A, const double *x, const double *b,
+                       double *backward_error, double *rel_residual);
+/* y = A x. */
+void lasr_csc_matvec(const lasr_csc *A, const double *x, double *y);
 
 #endif
