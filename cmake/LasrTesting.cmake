@@ -9,7 +9,12 @@
 #   LASR_TEST_TMP    a scratch folder of its own (tests create and empty it themselves)
 # Each test prints "N passed, N failed" and exits non-zero on failure.
 set(LASR_TEST_LABELS unit verify regress fault extreme heavy)
-find_package(Python3 COMPONENTS Interpreter)
+# Debian's python3 carries python3-meshio; prefer it over any other interpreter on PATH.
+if(EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+else()
+  find_package(Python3 COMPONENTS Interpreter REQUIRED)
+endif()
 
 option(LASR_HEAVY_TESTS "Register the long [heavy] validation tests" OFF)
 foreach(label ${LASR_TEST_LABELS})

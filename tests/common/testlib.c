@@ -41,7 +41,7 @@ const char *lasr_test_tmpdir(void)
     static char buf[4096];
     const char *t = getenv("LASR_TEST_TMP");
     snprintf(buf, sizeof buf, "%s", t && *t ? t : "/tmp/lasr-test");
-    char cmd[4200];
+    char cmd[8300];
     snprintf(cmd, sizeof cmd, "rm -rf '%s' && mkdir -p '%s'", buf, buf);
     if (system(cmd) != 0)
         fprintf(stderr, "warning: could not prepare %s\n", buf);
