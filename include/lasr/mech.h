@@ -1,0 +1,183 @@
+/* mech.h — quasi-static LDPM mechanics: kinematics, assembly, boundary conditions and the
+ * Newton driver (ldpm.md §4, §8).
+ *
+ * Degrees of freedom: 6 per particle, q[6p + k], k = 0,1,2 the displacement u (mm) and
+ * k = 3,4,5 the small rotation θ (rad) of particle p.
+ *
+ * Kinematics of facet f between particles i, j (centroid c, frame n, m, l, length ℓ,
+ * projected area A; mesh.h):
+ *   [u] = u_j + θ_j × (c − x_j) − u_i − θ_i × (c − x_i),   ε_{N,M,L} = (n, m, l)·[u] / ℓ,
+ * i.e. ε = B_j q_j − B_i q_i with the 3×6 rows B_p,k = [n_k, (c − x_p) × n_k] / ℓ.
+ * Work conjugate: the internal force vector is f_int = Σ_f A ℓ Bᵀ σ = ∂W/∂q, W = Σ ½ A ℓ σ·ε
+ * (elastic).  The facet pushes particle i with F = A (σ_N n + σ_M m + σ_L l) and moment
+ * (c − x_i) × F, and particle j with −F and −(c − x_j) × F; that is, f_int is minus the
+ * force the facets exert on the particles.  Positive σ_N is tension (pulls i and j together).
+ * Stiffness K = Σ_f A ℓ Bᵀ D B (D = dσ/dε) in CSC with both triangles; its pattern (6×6
+ * blocks on particle pairs sharing a facet, plus the diagonal blocks) is built once per
+ * mesh together with a scatter map facet → block offsets, so assembly never searches.
+ */
+#ifndef LASR_MECH_H
+#define LASR_MECH_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include "lasr/context.h"
+#include "lasr/facet_law.h"
+#include "lasr/linsolve.h"
+#include "lasr/mesh.h"
+
+#define LASR_DOF_PER_PARTICLE 6
+
+/* ---------------------------------------------------------------- kinematics, assembly */
+
+typedef struct lasr_mech lasr_mech;
+
+/* Check the mesh (facets present, ℓ > 0, A ≥ 0) and build the stiffness pattern and the
+ * scatter map.  The mesh is borrowed and must outlive the object. */
+int lasr_mech_create(lasr_ctx *ctx, const lasr_mesh *m, lasr_mech **out);
+void lasr_mech_destroy(lasr_mech **me);
+int64_t lasr_mech_ndof(const lasr_mech *me);
+const lasr_mesh *lasr_mech_mesh(const lasr_mech *me);
+/* The stiffness pattern: fills K->n, K->colptr, K->rowind (owned by `me`, read-only);
+ * K->val is left untouched (the caller provides lasr_mech_nnz() doubles). */
+void lasr_mech_pattern(const lasr_mech *me, lasr_csc *K);
+int64_t lasr_mech_nnz(const lasr_mech *me);
+
+/* Facet strains of the DOF vector q [ndof] into eps_* [n_facets]. */
+void lasr_mech_strains(const lasr_mech *me, const double *q, double *eps_N, double *eps_M,
+                       double *eps_L);
+/* f = Σ_f A ℓ Bᵀ σ [ndof] (overwritten) from the tractions [n_facets]. */
+void lasr_mech_internal_force(const lasr_mech *me, const double *sig_N, const double *sig_M,
+                              const double *sig_L, double *f);
+/* Stiffness values val [nnz] (overwritten): with `tangent` (facet_law.h layout, stride
+ * n_facets) K = Σ A ℓ Bᵀ D_f B; with tangent = NULL, D = diag(E_N, E_T, E_T) on every facet. */
+void lasr_mech_assemble(const lasr_mech *me, const double *tangent, double E_N, double E_T,
+                        double *val);
+
+/* ---------------------------------------------------------------- boundary conditions */
+
+/* Platen on an end face.  SLIDING (frictionless): only the displacement normal to the face
+ * is prescribed; the tangential displacements and all three rotations of the face nodes
+ * stay free.  FIXED (glued rigid platen): the normal displacement is prescribed and the two
+ * tangential displacements and the three rotations are held at zero. */
+typedef enum { LASR_PLATEN_SLIDING = 0, LASR_PLATEN_FIXED = 1 } lasr_platen_kind;
+
+typedef struct lasr_bc lasr_bc;
+
+int lasr_bc_create(lasr_ctx *ctx, int64_t ndof, lasr_bc **out);
+void lasr_bc_destroy(lasr_bc **bc);
+/* Prescribe q[dof] = value (a second call for the same DOF changes the value only). */
+int lasr_bc_fix(lasr_ctx *ctx, lasr_bc *bc, int64_t dof, double value);
+/* Add an external nodal force/moment (N, N·mm) to f_ext[dof]. */
+int lasr_bc_add_force(lasr_ctx *ctx, lasr_bc *bc, int64_t dof, double f);
+/* Remove every constraint and load. */
+void lasr_bc_clear(lasr_bc *bc);
+int lasr_bc_is_fixed(const lasr_bc *bc, int64_t dof);
+double lasr_bc_value(const lasr_bc *bc, int64_t dof);
+int64_t lasr_bc_n_fixed(const lasr_bc *bc);
+const double *lasr_bc_force(const lasr_bc *bc); /* f_ext [ndof] */
+/* Incremented whenever the SET of fixed DOFs changes (not when values change). */
+int64_t lasr_bc_version(const lasr_bc *bc);
+
+/* Platen on face `face` (one LASR_SURF_* bit of a plane face: XMIN..ZMAX): the nodes
+ * carrying that bit get the displacement `u_normal` along the face's axis (x, y or z;
+ * a signed displacement, not along the outward normal). */
+int lasr_bc_platen(lasr_ctx *ctx, lasr_bc *bc, const lasr_mesh *m, unsigned face,
+                   lasr_platen_kind kind, double u_normal);
+/* Uniform pressure p (MPa, > 0 compresses) on a plane face.  Tributary areas: the
+ * boundary triangles of the tetrahedralization that lie in the face (tet faces whose
+ * three nodes all carry the bit) give one third of their area to each of their nodes;
+ * these triangles tile the face's convex hull exactly, so the resultant is p times the
+ * hull area (the exact face area for a prism).  The hull area is returned in *area. */
+int lasr_bc_pressure(lasr_ctx *ctx, lasr_bc *bc, const lasr_mesh *m, unsigned face, double p,
+                     double *area);
+/* Free rigid-body modes left by the current constraints: their number and names
+ * ("translation x", "rotation about z", or "rotation about axis (…) through (…)" when a
+ * free mode is not one of the six canonical ones about the particles' centroid), comma
+ * separated in `names` (may be NULL). */
+int lasr_bc_free_rigid_modes(lasr_ctx *ctx, const lasr_bc *bc, const lasr_mesh *m,
+                             int *n_free, char *names, size_t names_len);
+/* LASR_ERR_INPUT naming the free modes if the constraints leave any rigid mode free. */
+int lasr_bc_check_rigid(lasr_ctx *ctx, const lasr_bc *bc, const lasr_mesh *m);
+/* Remove exactly the rigid modes still free, no more: at the particle nearest the centroid
+ * (the anchor, returned in *anchor, may be NULL) fix to zero one DOF per free mode, chosen
+ * greedily among its 6 DOFs.  The added constraints are statically determinate, so their
+ * reactions vanish under self-equilibrated loads (eigenstrain, frictionless platens) and
+ * they do not restrain free expansion.  With no other constraints this fixes all 6 DOFs of
+ * the anchor, and a uniform eigenstrain e gives exactly u = e (x − x_anchor), θ = 0. */
+int lasr_bc_remove_rigid_modes(lasr_ctx *ctx, lasr_bc *bc, const lasr_mesh *m, int64_t *anchor);
+
+/* ---------------------------------------------------------------- measurements */
+
+/* Mean of component `comp` (0..5) of q over the particles carrying surface bit `face`,
+ * and their number. */
+double lasr_mech_face_mean(const lasr_mesh *m, const double *q, unsigned face, int comp,
+                           int64_t *count);
+/* Sum of component `comp` of a DOF vector (e.g. f_int: the platen reaction) over a face. */
+double lasr_mech_face_sum(const lasr_mesh *m, const double *v, unsigned face, int comp);
+/* Macroscopic strains from the end and side faces' mean displacements (interface.md):
+ * eps[0] axial = Δ mean u_z (ZMAX − ZMIN) / Δ mean z; eps[1] lateral = mean of x and y
+ * (prism: Δ mean u_x (XMAX − XMIN) / Δ mean x, same for y; cylinder: mean radial
+ * displacement over radius of the LATERAL nodes); eps[2] volumetric = eps[0] + 2 eps[1]. */
+int lasr_mech_specimen_strain(lasr_ctx *ctx, const lasr_mesh *m, const double *q, double eps[3]);
+
+/* ---------------------------------------------------------------- Newton driver */
+
+/* FULL: the law's tangent is assembled and factorized at every iteration.
+ * MODIFIED: the elastic stiffness (law->ops->elastic_moduli) is factorized once and the
+ * factorization kept over iterations and steps (until the set of fixed DOFs changes). */
+typedef enum { LASR_NEWTON_FULL = 0, LASR_NEWTON_MODIFIED = 1 } lasr_newton_method;
+
+typedef struct lasr_newton_opts {
+    lasr_newton_method method;
+    int max_iter;   /* iterations (linear solves) per call */
+    double rtol;    /* residual: ‖R‖ ≤ rtol · max(‖R_0‖, ‖f_ext‖, ‖reactions‖) */
+    double atol;    /* residual floor, N */
+    double etol;    /* energy: |Δq_k·R_{k−1}| ≤ etol · |Δq_1·R_0| */
+} lasr_newton_opts;
+
+/* method MODIFIED, max_iter 50, rtol 1e-8, atol 1e-10 N, etol 1e-16. */
+void lasr_newton_opts_default(lasr_newton_opts *o);
+
+/* The outcome of a call, separate from errors (status). */
+typedef enum { LASR_NEWTON_CONVERGED = 0, LASR_NEWTON_NOT_CONVERGED = 1 } lasr_newton_outcome;
+
+typedef struct lasr_newton_stats {
+    int64_t calls, iterations, assemblies, factorizations, solves;
+    int last_iterations;
+    double last_residual;     /* ‖R‖ at the end of the last call, N */
+    double last_reference;    /* the reference force of the relative criterion, N */
+    double max_residual;      /* largest end-of-call ‖R‖ so far, N */
+    double t_assembly, t_factor, t_solve; /* seconds */
+} lasr_newton_stats;
+
+typedef struct lasr_newton lasr_newton;
+
+/* The mechanics object and the law are borrowed.  History (ops->n_hist > 0) is
+ * allocated and initialised here; a history-free law allocates none. */
+int lasr_newton_create(lasr_ctx *ctx, const lasr_mech *me, const lasr_facet_law *law,
+                       lasr_linsolve_kind solver, const lasr_newton_opts *o, lasr_newton **out);
+void lasr_newton_destroy(lasr_newton **nt);
+/* Equilibrium f_int(q) = f_ext with the constraints of `bc` (q[d] set to the prescribed
+ * values, then Newton on the free DOFs) and eigenstrain eps0_N [n_facets] (NULL = 0).
+ * q [ndof] holds the start point and returns the solution.  Returns a status (errors:
+ * under-constrained → LASR_ERR_INPUT naming the free modes; singular matrix or non-finite
+ * residual → LASR_ERR_NUMERIC; the law's recoverable status > 0 is passed on) and the
+ * outcome in *outcome. */
+int lasr_newton_solve(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const double *eps0_N,
+                      double *q, lasr_newton_outcome *outcome);
+/* Accept the last solution: trial history becomes the committed history. */
+void lasr_newton_commit(lasr_newton *nt);
+/* Tractions of the last evaluation (comp 0 N, 1 M, 2 L) [n_facets], MPa. */
+const double *lasr_newton_traction(const lasr_newton *nt, int comp);
+/* Strains of the last evaluation (comp 0 N, 1 M, 2 L) [n_facets]. */
+const double *lasr_newton_strain(const lasr_newton *nt, int comp);
+/* Internal force f_int of the last evaluation [ndof]; at fixed DOFs it is the reaction
+ * (the force the supports exert on the specimen is f_int − f_ext there). */
+const double *lasr_newton_internal_force(const lasr_newton *nt);
+const lasr_newton_stats *lasr_newton_get_stats(const lasr_newton *nt);
+/* The linear solver in use ("klu" / "cholmod") and its statistics. */
+const char *lasr_newton_linear_solver(const lasr_newton *nt);
+const lasr_linsolve_stats *lasr_newton_linsolve_stats(const lasr_newton *nt);
+
+#endif
