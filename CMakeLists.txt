@@ -63,3 +63,5 @@ set_target_properties(lasr PROPERTIES LINKER_LANGUAGE CXX)
 
 enable_testing()
 include(LasrTesting)
+
+add_subdirectory(tests/bench)

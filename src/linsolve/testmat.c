@@ -7,7 +7,8 @@
  *     K_f = (A/ℓ) B̃ᵀ D B̃,  B̃ = R [−P_i, P_j] (3×12),  D = diag(E0, αE0, αE0).
  * Facet area A = ℓ²/4 (the order of an LDPM facet on an edge of length ℓ).
  * Neighbours: all pairs closer than r with (4/3)π r³ / h³ = mean degree, found on a
- * cell grid of cell size r.
+ * cell grid of cell size r; or the edges of the Delaunay tetrahedralization of the
+ * points (lasr_delaunay, the CGAL shim), as in an LDPM mesh.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -15,11 +16,12 @@
 
 #include <gsl/gsl_rng.h>
 
+#include "lasr/geom.h"
 #include "linsolve/testmat.h"
 
 lasr_testmat_ldpm_cfg lasr_testmat_ldpm_default(int64_t nodes, uint64_t seed)
 {
-    lasr_testmat_ldpm_cfg c = {nodes, seed, 5.0, 15.0, 60000.0, 0.25, 0.0};
+    lasr_testmat_ldpm_cfg c = {nodes, seed, 5.0, 15.0, 60000.0, 0.25, 0.0, 0};
     return c;
 }
 
@@ -74,30 +76,21 @@ static int64_t find(const int64_t *a, int64_t m, int64_t k)
     return -1;
 }
 
-int lasr_testmat_ldpm(lasr_ctx *ctx, const lasr_testmat_ldpm_cfg *cfg, lasr_csc *A,
-                      int64_t *n_edges)
+/* Pairs i < j closer than r, found on a cell grid of cell size ≥ r. */
+static int radius_edges(int64_t nn, const double *x, double L, double r, double mean_degree,
+                        int64_t *ne_out, int64_t **ei_out, int64_t **ej_out)
 {
-    memset(A, 0, sizeof *A);
-    const int64_t nn = cfg->nodes;
-    if (nn < 2) return lasr_error(ctx, LASR_ERR_INPUT, "testmat: need at least 2 nodes");
     int rc = LASR_OK;
-    const double h = cfg->spacing;
-    const double L = h * cbrt((double)nn);
-    const double r = h * cbrt(3.0 * cfg->mean_degree / (4.0 * M_PI));
     const int64_t nc = (int64_t)fmax(1.0, floor(L / r));
     const double cs = L / (double)nc;
-
-    double *x = malloc((size_t)nn * 3 * sizeof(double));
     int64_t *cell = malloc((size_t)nn * sizeof(int64_t));
     int64_t *cstart = calloc((size_t)(nc * nc * nc + 1), sizeof(int64_t));
     int64_t *corder = malloc((size_t)nn * sizeof(int64_t));
-    int64_t *ei = NULL, *ej = NULL, *deg = NULL, *adjp = NULL, *adj = NULL;
-    gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
-    if (!x || !cell || !cstart || !corder || !rng) { rc = LASR_ERR_NOMEM; goto done; }
-    gsl_rng_set(rng, (unsigned long)cfg->seed);
-    for (int64_t i = 0; i < 3 * nn; i++) x[i] = L * gsl_rng_uniform(rng);
-
-    /* Bucket the points by cell (counting sort). */
+    int64_t *fill = malloc((size_t)(nc * nc * nc) * sizeof(int64_t));
+    int64_t ne = 0, cap = nn * (int64_t)(mean_degree + 4);
+    int64_t *ei = malloc((size_t)cap * sizeof(int64_t));
+    int64_t *ej = malloc((size_t)cap * sizeof(int64_t));
+    if (!cell || !cstart || !corder || !fill || !ei || !ej) { rc = LASR_ERR_NOMEM; goto done; }
     for (int64_t i = 0; i < nn; i++) {
         int64_t c[3];
         for (int d = 0; d < 3; d++) {
@@ -108,19 +101,8 @@ int lasr_testmat_ldpm(lasr_ctx *ctx, const lasr_testmat_ldpm_cfg *cfg, lasr_csc 
         cstart[cell[i] + 1]++;
     }
     for (int64_t c = 0; c < nc * nc * nc; c++) cstart[c + 1] += cstart[c];
-    {
-        int64_t *fill = malloc((size_t)(nc * nc * nc) * sizeof(int64_t));
-        if (!fill) { rc = LASR_ERR_NOMEM; goto done; }
-        memcpy(fill, cstart, (size_t)(nc * nc * nc) * sizeof(int64_t));
-        for (int64_t i = 0; i < nn; i++) corder[fill[cell[i]]++] = i;
-        free(fill);
-    }
-
-    /* Edges i < j with |x_i − x_j| < r. */
-    int64_t ne = 0, cap = nn * (int64_t)(cfg->mean_degree + 4);
-    ei = malloc((size_t)cap * sizeof(int64_t));
-    ej = malloc((size_t)cap * sizeof(int64_t));
-    if (!ei || !ej) { rc = LASR_ERR_NOMEM; goto done; }
+    memcpy(fill, cstart, (size_t)(nc * nc * nc) * sizeof(int64_t));
+    for (int64_t i = 0; i < nn; i++) corder[fill[cell[i]]++] = i;
     for (int64_t i = 0; i < nn; i++) {
         int64_t ci = cell[i], c0 = ci / (nc * nc), c1 = (ci / nc) % nc, c2 = ci % nc;
         for (int64_t a = c0 - 1; a <= c0 + 1; a++)
@@ -152,7 +134,91 @@ int lasr_testmat_ldpm(lasr_ctx *ctx, const lasr_testmat_ldpm_cfg *cfg, lasr_csc 
                     }
                 }
     }
+done:
+    free(cell);
+    free(cstart);
+    free(corder);
+    free(fill);
+    if (rc) {
+        free(ei);
+        free(ej);
+        return rc;
+    }
+    *ne_out = ne;
+    *ei_out = ei;
+    *ej_out = ej;
+    return LASR_OK;
+}
 
+static int cmp_pair(const void *a, const void *b)
+{
+    const int64_t *x = a, *y = b;
+    if (x[0] != y[0]) return (x[0] > y[0]) - (x[0] < y[0]);
+    return (x[1] > y[1]) - (x[1] < y[1]);
+}
+
+/* The unique edges of a Delaunay tetrahedralization (6 per tet, deduplicated). */
+static int delaunay_edges(lasr_ctx *ctx, int64_t nn, const double *x, int64_t *ne_out,
+                          int64_t **ei_out, int64_t **ej_out)
+{
+    int64_t nt = 0, *tet = NULL;
+    int rc = lasr_delaunay(ctx, nn, x, &nt, &tet);
+    if (rc) return rc;
+    int64_t *pr = malloc((size_t)(12 * nt) * sizeof(int64_t));
+    if (!pr) { free(tet); return LASR_ERR_NOMEM; }
+    static const int E[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+    for (int64_t t = 0; t < nt; t++)
+        for (int e = 0; e < 6; e++) {
+            int64_t a = tet[4 * t + E[e][0]], b = tet[4 * t + E[e][1]];
+            pr[2 * (6 * t + e)] = a < b ? a : b;
+            pr[2 * (6 * t + e) + 1] = a < b ? b : a;
+        }
+    free(tet);
+    qsort(pr, (size_t)(6 * nt), 2 * sizeof(int64_t), cmp_pair);
+    int64_t ne = 0;
+    int64_t *ei = malloc((size_t)(6 * nt + 1) * sizeof(int64_t));
+    int64_t *ej = malloc((size_t)(6 * nt + 1) * sizeof(int64_t));
+    if (!ei || !ej) { free(pr); free(ei); free(ej); return LASR_ERR_NOMEM; }
+    for (int64_t k = 0; k < 6 * nt; k++) {
+        if (k > 0 && pr[2 * k] == pr[2 * k - 2] && pr[2 * k + 1] == pr[2 * k - 1]) continue;
+        ei[ne] = pr[2 * k];
+        ej[ne] = pr[2 * k + 1];
+        ne++;
+    }
+    free(pr);
+    *ne_out = ne;
+    *ei_out = ei;
+    *ej_out = ej;
+    return LASR_OK;
+}
+
+int lasr_testmat_ldpm(lasr_ctx *ctx, const lasr_testmat_ldpm_cfg *cfg, lasr_csc *A,
+                      int64_t *n_edges)
+{
+    memset(A, 0, sizeof *A);
+    const int64_t nn = cfg->nodes;
+    if (nn < 5) return lasr_error(ctx, LASR_ERR_INPUT, "testmat: need at least 5 nodes");
+    int rc = LASR_OK;
+    const double h = cfg->spacing;
+    const double L = h * cbrt((double)nn);
+    const double r = h * cbrt(3.0 * cfg->mean_degree / (4.0 * M_PI));
+    int64_t ne = 0, *ei = NULL, *ej = NULL, *deg = NULL, *adjp = NULL, *adj = NULL;
+    double *x = malloc((size_t)nn * 3 * sizeof(double));
+    gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+    if (!x || !rng) { rc = LASR_ERR_NOMEM; goto done; }
+    gsl_rng_set(rng, (unsigned long)cfg->seed);
+    for (int64_t i = 0; i < 3 * nn; i++) x[i] = L * gsl_rng_uniform(rng);
+    if (cfg->delaunay) {
+        rc = delaunay_edges(ctx, nn, x, &ne, &ei, &ej);
+        if (rc) {
+            free(x);
+            gsl_rng_free(rng);
+            return rc == LASR_ERR_NOMEM ? lasr_error(ctx, rc, "testmat: out of memory") : rc;
+        }
+    } else {
+        rc = radius_edges(nn, x, L, r, cfg->mean_degree, &ne, &ei, &ej);
+        if (rc) goto done;
+    }
     /* Node adjacency including self, sorted. */
     deg = calloc((size_t)nn, sizeof(int64_t));
     adjp = malloc((size_t)(nn + 1) * sizeof(int64_t));
@@ -262,9 +328,6 @@ int lasr_testmat_ldpm(lasr_ctx *ctx, const lasr_testmat_ldpm_cfg *cfg, lasr_csc 
 
 done:
     free(x);
-    free(cell);
-    free(cstart);
-    free(corder);
     free(ei);
     free(ej);
     free(deg);
