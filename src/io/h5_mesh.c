@@ -17,10 +17,11 @@
 int lasr_h5_write_mesh(lasr_ctx *ctx, lasr_h5 *h5, const lasr_mesh *m, int with_facet_detail)
 {
     int64_t np = m->n_particles, nf = m->n_facets, nt = m->n_tets;
-    int64_t *tri = malloc((size_t)(3 * nf + 1) * sizeof *tri);
+    int64_t ntri = 3 * nf > np ? 3 * nf : np;
+    int64_t *tri = malloc((size_t)(ntri + 1) * sizeof *tri);
     if (!tri)
         return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory writing the mesh");
-    for (int64_t k = 0; k < 3 * nf; k++)
+    for (int64_t k = 0; k < ntri; k++)
         tri[k] = k;
     int64_t d_p3[2] = {np, 3}, d_p[1] = {np};
     TRY(lasr_h5_write_f64(ctx, h5, "/mesh/particles/x", 2, d_p3, m->x, "mm"));
@@ -35,6 +36,9 @@ int lasr_h5_write_mesh(lasr_ctx *ctx, lasr_h5 *h5, const lasr_mesh *m, int with_
     TRY(rc);
     TRY(lasr_h5_write_u8(ctx, h5, "/mesh/particles/surface", np, m->surface, "bitmask"));
     TRY(lasr_h5_write_f64(ctx, h5, "/mesh/particles/cell_volume", 1, d_p, m->cell_volume, "mm3"));
+    /* Connectivity of the Polyvertex grid: particle k is vertex cell k (the facet
+     * triangle list below reuses the first n_particles entries of `tri`). */
+    TRY(lasr_h5_write_i64(ctx, h5, "/mesh/particles/vertices", 1, d_p, tri, "-"));
     int64_t d_t4[2] = {nt, 4}, d_f3[2] = {nf, 3}, d_f2[2] = {nf, 2}, d_f[1] = {nf}, d_v[2] = {3 * nf, 3};
     TRY(lasr_h5_write_i64(ctx, h5, "/mesh/tets/nodes", 2, d_t4, m->tet, "-"));
     TRY(lasr_h5_write_f64(ctx, h5, "/mesh/facets/vertices", 2, d_v, m->facet_vertex, "mm"));

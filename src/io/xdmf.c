@@ -52,8 +52,10 @@ static void grids(FILE *f, int indent, const char *h5, const lasr_mesh *m, int n
             fprintf(f, "%*s<Geometry GeometryType=\"XYZ\">\n", indent + 2, "");
             data_item(f, indent + 4, 3 * n, 3, "Float", 8, h5, "/mesh/facets/vertices");
         } else {
-            fprintf(f, "%*s<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"%lld\" NodesPerElement=\"1\"/>\n",
+            fprintf(f, "%*s<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"%lld\" NodesPerElement=\"1\">\n",
                     indent + 2, "", (long long)n);
+            data_item(f, indent + 4, n, 1, "Int", 8, h5, "/mesh/particles/vertices");
+            fprintf(f, "%*s</Topology>\n", indent + 2, "");
             fprintf(f, "%*s<Geometry GeometryType=\"XYZ\">\n", indent + 2, "");
             data_item(f, indent + 4, n, 3, "Float", 8, h5, "/mesh/particles/x");
         }

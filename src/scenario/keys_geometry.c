@@ -93,5 +93,14 @@ int lasr_validate_geometry(lasr_ctx *ctx, const lasr_scenario *s)
                                   "the mix leaves no room for aggregate: v_a = 1 - c/rho_c - w/rho_w "
                                   "- air = %g",
                                   va);
+    /* Random sequential addition jams near 0.4-0.5 (ldpm.md §2); a simulated fraction
+     * above 0.5 can never be placed, so say so before any work is done.  Fractions
+     * below that may still jam in small specimens; placement reports those. */
+    double va0 = lasr_mix_simulated_fraction(&mix);
+    if (va0 > 0.5)
+        return lasr_scn_key_error(ctx, s, "mesostructure.d_min_mm",
+                                  "the simulated aggregate fraction v_a0 = %.3f cannot be packed by "
+                                  "random placement (jams near 0.4-0.5): raise d_min_mm or the paste content",
+                                  va0);
     return LASR_OK;
 }
