@@ -3,7 +3,13 @@
  * the seed paper §2.2 Eqs. 4–6; design notes asr.md).
  *
  * State per aggregate of diameter D (mm):
- *   s  the reaction clock, ds/dt = 6k = 24 G a(T) w(h) / D², s(0) = 0, capped at 1.
+ *   s  the reaction clock, ds/dt = 6k = 24 G a(T) w(h) / D², s(0) = 0, capped at 1 where it
+ *      is used: the front is at the centre (ζ = 0, α = 1) once s ≥ 1.  The stored clock
+ *      keeps running past 1 with the same smooth rate, and α(min(s, 1)) is C¹ at s = 1
+ *      (dα/ds → 0 there).  Capping the rate instead (ds/dt = 0 for s ≥ 1) leaves the BDF
+ *      equation of an aggregate crossing s = 1 without a solution, Newton oscillates
+ *      between both sides: on chem_ctp_38C that variant took 8716 steps with 6084
+ *      convergence failures.
  *      G = a_z0 κ_z w_e (mm²/day) at T0, a(T) = exp(E_az/R (1/T0 − 1/T)), w(h) = g(h) if
  *      asr.humidity_on_front else 1.  The front ζ = 2z/D follows in closed form from the
  *      exact invariant (1 − ζ)²(1 + 2ζ) = s: ζ(s) = 1/2 + cos((arccos(2s − 1) − 2π)/3).
@@ -51,7 +57,7 @@
 const lasr_key_def lasr_keys_asr_alnaggar2013[] = {
     {"asr.reference_temperature_K", LASR_T_DOUBLE, "311.15", 200, 500, 0, "K", NULL,
      "reference temperature T0 of the Arrhenius factors (311.15 K = 38 degC)"},
-    {"asr.front_diffusivity_mm2_day", LASR_T_DOUBLE, "0.02", 0, 1e6, LASR_KEY_MIN_EXCLUSIVE,
+    {"asr.front_diffusivity_mm2_day", LASR_T_DOUBLE, "0.006", 0, 1e6, LASR_KEY_MIN_EXCLUSIVE,
      "mm2/day", NULL,
      "front group a_z0*kappa_z*w_e at T0, h = 1; completion time of size D is D^2/(24 group)"},
     {"asr.front_activation_K", LASR_T_DOUBLE, "5400", 0, 1e5, 0, "K", NULL,
@@ -343,7 +349,7 @@ static void op_rhs(const void *par, const lasr_asr_env *env, int64_t n, const do
     double fa = front_factor(p, env);
     if (p->quasi_static) {
         for (int64_t i = 0; i < n; i++)
-            ydot[i] = y[i] < 1.0 ? aux[N_AUX * i + AUX_CLOCK] * fa : 0.0;
+            ydot[i] = aux[N_AUX * i + AUX_CLOCK] * fa;
         return;
     }
     double cap = capacity_factor(p, env), r = imbibition_rate(p, env);
@@ -351,7 +357,7 @@ static void op_rhs(const void *par, const lasr_asr_env *env, int64_t n, const do
     for (int64_t i = 0; i < n; i++) {
         const double *a = aux + N_AUX * i;
         double s = y[2 * i], m = y[2 * i + 1];
-        ydot[2 * i] = s < 1.0 ? a[AUX_CLOCK] * fa : 0.0;
+        ydot[2 * i] = a[AUX_CLOCK] * fa;
         double drive = cap * lasr_asr_reacted(s) - m;
         double rate = with_eta ? r * exp(-a[AUX_ETA] * m) : r;
         ydot[2 * i + 1] = rate * drive;

@@ -1,14 +1,42 @@
-/* keys_chem.c — scenario keys of the environment, the alkali content and CVODE. */
-#include "lasr/schema.h"
+/* keys_chem.c — scenario keys of the environment, the alkali content and CVODE, and the
+ * cross-key checks of the chemistry: temperature given in °C or in K but not both, the
+ * alkali threshold below the saturation. */
+#include "lasr/scenario.h"
 
 const lasr_key_def lasr_keys_chem[] = {
     {"environment.temperature_C", LASR_T_HISTORY, "38", -50, 150, 0, "degC", NULL,
      "temperature: a constant, a table [[t_days, T], ...] or {mean, amplitude, period_days, phase_days}"},
+    {"environment.temperature_K", LASR_T_HISTORY, NULL, 223.15, 423.15, 0, "K", NULL,
+     "temperature in kelvin, instead of temperature_C (same forms; give one of the two)"},
     {"environment.relative_humidity", LASR_T_HISTORY, "1", 0, 1, 0, "-", NULL,
      "relative humidity 0-1: a constant, a table [[t_days, h], ...] or a sinusoid map"},
     {"asr.alkali_kg_m3", LASR_T_DOUBLE, "5.25", 0, 100, 0, "kg/m3", NULL,
      "alkali content, Na2O-equivalent per m3 of concrete"},
     {"solver.cvode_rtol", LASR_T_DOUBLE, "1e-6", 1e-14, 1e-1, 0, "-", NULL,
      "CVODE relative tolerance"},
+    {"solver.cvode_atol_ratio", LASR_T_DOUBLE, "1e-3", 1e-12, 1e3, 0, "-", NULL,
+     "absolute tolerance on the normalised chemistry states (clock s, water M_i/(K_i0 D^3)) "
+     "as a multiple of cvode_rtol"},
+    {"solver.cvode_jacobian", LASR_T_ENUM, "block", 0, 0, 0, "", "block|klu",
+     "linear solver of the block-diagonal chemistry Jacobian: exact 2x2 block inverse, or KLU "
+     "on the sparse matrix"},
+    {"solver.cvode_max_step_days", LASR_T_DOUBLE, NULL, 0, 1e6, LASR_KEY_MIN_EXCLUSIVE, "day",
+     NULL, "largest CVODE step (default: time.output_interval_days)"},
     {NULL, 0, NULL, 0, 0, 0, NULL, NULL, NULL},
 };
+
+int lasr_validate_chem(lasr_ctx *ctx, const lasr_scenario *s)
+{
+    if (lasr_scn_is_set(s, "environment.temperature_K") &&
+        lasr_scn_is_set(s, "environment.temperature_C"))
+        return lasr_scn_key_error(ctx, s, "environment.temperature_K",
+                                  "give the temperature once: temperature_C (set at %s) or "
+                                  "temperature_K, not both",
+                                  lasr_scn_origin(s, "environment.temperature_C"));
+    double c0 = lasr_scn_num(s, "asr.alkali_threshold_kg_m3");
+    double c1 = lasr_scn_num(s, "asr.alkali_saturation_kg_m3");
+    if (!(c1 > c0))
+        return lasr_scn_key_error(ctx, s, "asr.alkali_saturation_kg_m3",
+                                  "must exceed asr.alkali_threshold_kg_m3 = %g (got %g)", c0, c1);
+    return LASR_OK;
+}

@@ -1,9 +1,238 @@
-/* run_chem.c — chemistry-only runs: not built yet (being implemented; this file is replaced). */
-#include "lasr/run.h"
+/* run_chem.c — chemistry-only scenes (physics.mechanics: none): `lasr run` writes
+ * series.csv and the summary keys of the ASR kinetics, without placement or mesh.
+ *
+ * Aggregate sizes come from the sieve curve (lasr_sieve_sample with the mix keys and the
+ * specimen volume); every aggregate carries the state of models/asr_alnaggar2013.c and
+ * one CVODE instance integrates them all (src/chem/cvode_chem.c), stopping at every
+ * output time and table breakpoint.  Series columns:
+ *   reaction_degree      aggregate-volume-weighted mean of α = 1 − ζ³
+ *   imbibed_water_kg_m3  Σ M_i per m³ of specimen (concrete)
+ *   gel_kg_m3            Σ M_g (seed Eq. 4) per m³ of concrete
+ *   mean_dD_over_D       aggregate-volume-weighted mean of ΔD/D
+ *   eps_free_est         an ESTIMATE of the free linear expansion without mechanics:
+ *       eps ≈ Σ D_i³ ε_i / Σ D_i³,  ε_i = ⟨ΔD_i − δ_c⟩₊ / ℓ_i,  ℓ_i = D_i v_a0^(−1/3),
+ *     i.e. the facet rule ε_N⁰ = ⟨ΔD_1/2 + ΔD_2/2 − δ_c⟩₊/ℓ for a facet between two
+ *     aggregates of the same state, with the centre spacing ℓ_i of an aggregate whose
+ *     LDPM cell holds it at the simulated volume fraction v_a0 (cell volume = particle
+ *     volume / v_a0), volume-weighted because a cell's facet area × ℓ scales with its
+ *     volume.  Under a uniform facet eigenstrain the free lattice strains by that
+ *     eigenstrain, so this is the lattice's free strain without cracking; the coupled
+ *     mechanics computes the real one.
+ */
+#include "run_chem.h"
 
-int lasr_run_chemistry(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir, lasr_summary *sum,
-        lasr_timings *t, lasr_progress *p)
+#include "lasr/geom.h"
+
+#include <gsl/gsl_rng.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static int read_params(lasr_ctx *ctx, const lasr_scenario *s, lasr_asr_alnaggar_params *p)
 {
-    (void)s; (void)outdir; (void)sum; (void)t; (void)p;
-    return lasr_error(ctx, LASR_ERR_NOT_IMPLEMENTED, "chemistry-only runs are not implemented in this build yet");
+    lasr_asr_alnaggar_defaults(p);
+    for (const lasr_key_def *k = lasr_keys_asr_alnaggar2013; k->key; k++) {
+        int rc;
+        if (k->type == LASR_T_DOUBLE)
+            rc = lasr_asr_alnaggar_set_num(p, k->key, lasr_scn_num(s, k->key));
+        else if (k->type == LASR_T_BOOL)
+            rc = lasr_asr_alnaggar_set_choice(p, k->key, lasr_scn_bool(s, k->key) ? "true" : "false");
+        else
+            rc = lasr_asr_alnaggar_set_choice(p, k->key, lasr_scn_str(s, k->key));
+        if (rc != 0)
+            return lasr_error(ctx, LASR_ERR_INTERNAL, "asr model: key %s not mapped", k->key);
+    }
+    p->c_a = lasr_scn_num(s, "asr.alkali_kg_m3");
+    return LASR_OK;
+}
+
+int lasr_chem_scene_setup(lasr_ctx *ctx, const lasr_scenario *s, lasr_timings *t,
+                          lasr_chem_scene *sc)
+{
+    memset(sc, 0, sizeof *sc);
+    int rc = read_params(ctx, s, &sc->par);
+    if (rc)
+        return rc;
+    int in_K = lasr_scn_is_set(s, "environment.temperature_K");
+    const lasr_history *T = lasr_scn_history(s, in_K ? "environment.temperature_K"
+                                                      : "environment.temperature_C");
+    rc = lasr_env_create(ctx, T, in_K ? 0.0 : 273.15,
+                         lasr_scn_history(s, "environment.relative_humidity"), &sc->env);
+    if (rc)
+        return rc;
+    sc->t_end = lasr_scn_num(s, "time.end_days");
+    sc->dt_out = lasr_scn_num(s, "time.output_interval_days");
+    double rtol = lasr_scn_num(s, "solver.cvode_rtol");
+    sc->cfg = (lasr_chem_config){
+        .ops = &lasr_asr_alnaggar2013_ops,
+        .par = &sc->par,
+        .rtol = rtol,
+        .atol = rtol * lasr_scn_num(s, "solver.cvode_atol_ratio"),
+        .max_step_days = lasr_scn_is_set(s, "solver.cvode_max_step_days")
+                             ? lasr_scn_num(s, "solver.cvode_max_step_days")
+                             : sc->dt_out,
+        .jacobian = strcmp(lasr_scn_str(s, "solver.cvode_jacobian"), "klu") == 0
+                        ? LASR_CHEM_JAC_KLU
+                        : LASR_CHEM_JAC_BLOCK,
+        .max_steps = 100000,
+    };
+
+    lasr_geom_config g;
+    lasr_scene_geom_config(s, &g);
+    sc->volume_mm3 = lasr_specimen_volume(&g.specimen);
+    sc->v_a0 = lasr_mix_simulated_fraction(&g.mix);
+    double t0 = lasr_wtime();
+    gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+    if (!rng) {
+        lasr_chem_scene_free(sc);
+        return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory for the random generator");
+    }
+    gsl_rng_set(rng, (unsigned long)g.seed);
+    rc = lasr_sieve_sample(ctx, &g.mix, sc->volume_mm3, rng, &sc->D, &sc->n);
+    gsl_rng_free(rng);
+    lasr_timings_add(t, "sieve", lasr_wtime() - t0);
+    if (rc == LASR_OK && sc->n < 1)
+        rc = lasr_error(ctx, LASR_ERR_INPUT,
+                        "the specimen holds no aggregate of the simulated sizes; enlarge it");
+    if (rc)
+        lasr_chem_scene_free(sc);
+    return rc;
+}
+
+void lasr_chem_scene_free(lasr_chem_scene *sc)
+{
+    lasr_env_destroy(&sc->env);
+    free(sc->D);
+    sc->D = NULL;
+    sc->n = 0;
+}
+
+int64_t lasr_chem_scene_n_rows(const lasr_chem_scene *sc)
+{
+    return 1 + (int64_t)ceil(sc->t_end / sc->dt_out - 1e-9);
+}
+
+static void make_row(const lasr_chem_scene *sc, const lasr_chem *c, double *alpha, double *M,
+                     double *dD, double *row)
+{
+    lasr_chem_observe(c, alpha, M, dD);
+    const lasr_asr_alnaggar_params *p = &sc->par;
+    double ell_over_D = pow(sc->v_a0, -1.0 / 3.0);
+    double kappa = lasr_asr_kappa_a(p->c_a, p->c_a0, p->c_a1);
+    double W = 0.0, sa = 0.0, sM = 0.0, sg = 0.0, sdd = 0.0, se = 0.0;
+    for (int64_t i = 0; i < sc->n; i++) {
+        double d = sc->D[i], w = d * d * d;
+        W += w;
+        sa += w * alpha[i];
+        sM += M[i];
+        sg += w * alpha[i];
+        sdd += w * dD[i] / d;
+        se += w * lasr_asr_facet_eigenstrain(dD[i], dD[i], p->delta_c, d * ell_over_D);
+    }
+    double t = lasr_chem_time(c);
+    lasr_asr_env e;
+    lasr_env_at(sc->env, t, &e);
+    double vol_m3 = sc->volume_mm3 * 1e-9;
+    row[LASR_CHEM_COL_T] = t;
+    row[LASR_CHEM_COL_TC] = e.T_K - 273.15;
+    row[LASR_CHEM_COL_RH] = e.h;
+    row[LASR_CHEM_COL_ALPHA] = sa / W;
+    row[LASR_CHEM_COL_WATER] = sM / vol_m3;
+    /* Σ κ_a (π/6) D³ α c_s m_g/m_s with D³ in mm³ → m³ */
+    row[LASR_CHEM_COL_GEL] = kappa * (M_PI / 6.0) * sg * 1e-9 * p->c_s * LASR_ASR_GEL_SILICA_RATIO / vol_m3;
+    row[LASR_CHEM_COL_DD] = sdd / W;
+    row[LASR_CHEM_COL_EPS] = se / W;
+}
+
+int lasr_chem_scene_integrate(lasr_ctx *ctx, const lasr_chem_scene *sc, lasr_csv *csv,
+                              lasr_progress *p, double *rows, int64_t *n_done,
+                              lasr_chem_stats *st)
+{
+    *n_done = 0;
+    memset(st, 0, sizeof *st);
+    double t_wall0 = lasr_wtime();
+    lasr_chem *c = NULL;
+    double *buf = malloc(3 * (size_t)sc->n * sizeof(double));
+    if (!buf)
+        return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory for %lld aggregates", (long long)sc->n);
+    int rc = lasr_chem_create(ctx, &sc->cfg, sc->env, sc->n, sc->D, &c);
+    int64_t n_rows = lasr_chem_scene_n_rows(sc);
+    for (int64_t k = 0; rc == LASR_OK && k < n_rows; k++) {
+        if (k > 0) {
+            double t_out = k == n_rows - 1 ? sc->t_end : (double)k * sc->dt_out;
+            rc = lasr_chem_advance(ctx, c, t_out);
+            lasr_chem_get_stats(c, st);
+            if (rc)
+                break;
+        }
+        double row[LASR_CHEM_N_COLS + 1];
+        make_row(sc, c, buf, buf + sc->n, buf + 2 * sc->n, row);
+        row[LASR_CHEM_N_COLS] = lasr_wtime() - t_wall0;
+        if (rows)
+            memcpy(rows + k * LASR_CHEM_N_COLS, row, LASR_CHEM_N_COLS * sizeof(double));
+        if (csv && (rc = lasr_csv_row(ctx, csv, row)) != LASR_OK)
+            break;
+        *n_done = k + 1;
+        lasr_progress_update(p, row[LASR_CHEM_COL_T], sc->t_end, st->nst);
+    }
+    lasr_chem_destroy(&c);
+    free(buf);
+    return rc;
+}
+
+static const char *const series_cols[LASR_CHEM_N_COLS + 1] = {
+    "t_days", "T_C", "rh", "reaction_degree", "imbibed_water_kg_m3", "gel_kg_m3",
+    "mean_dD_over_D", "eps_free_est", "wall_s",
+};
+
+int lasr_run_chemistry(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir,
+                       lasr_summary *sum, lasr_timings *t, lasr_progress *p)
+{
+    if (strcmp(lasr_scn_str(s, "physics.mechanics"), "none") != 0 || !lasr_scn_bool(s, "physics.chemistry"))
+        return lasr_error(ctx, LASR_ERR_INPUT,
+                          "a chemistry-only run needs physics.mechanics: none and physics.chemistry: true");
+    lasr_chem_scene sc;
+    int rc = lasr_chem_scene_setup(ctx, s, t, &sc);
+    if (rc)
+        return rc;
+    lasr_summary_int(sum, "n_aggregates", sc.n);
+    char path[4096];
+    snprintf(path, sizeof path, "%s/series.csv", outdir);
+    lasr_csv *csv = NULL;
+    rc = lasr_csv_open(ctx, path, LASR_CHEM_N_COLS + 1, series_cols, &csv);
+    int64_t n_rows = lasr_chem_scene_n_rows(&sc), n_done = 0;
+    double *rows = rc ? NULL : malloc((size_t)(n_rows * LASR_CHEM_N_COLS) * sizeof(double));
+    if (!rc && !rows)
+        rc = lasr_error(ctx, LASR_ERR_NOMEM, "out of memory for the series");
+    lasr_chem_stats st = {0};
+    if (!rc) {
+        double t0 = lasr_wtime();
+        rc = lasr_chem_scene_integrate(ctx, &sc, csv, p, rows, &n_done, &st);
+        lasr_timings_add(t, "chemistry", lasr_wtime() - t0);
+    }
+    int rc_close = lasr_csv_close(ctx, &csv);
+    if (!rc)
+        rc = rc_close;
+    if (n_done > 0) {
+        const double *last = rows + (n_done - 1) * LASR_CHEM_N_COLS;
+        lasr_summary_num(sum, "final.t_days", last[LASR_CHEM_COL_T]);
+        lasr_summary_num(sum, "final.reaction_degree", last[LASR_CHEM_COL_ALPHA]);
+        lasr_summary_num(sum, "final.imbibed_water_kg_m3", last[LASR_CHEM_COL_WATER]);
+        lasr_summary_num(sum, "final.mean_dD_over_D", last[LASR_CHEM_COL_DD]);
+        lasr_summary_num(sum, "final.eps_free_est", last[LASR_CHEM_COL_EPS]);
+    }
+    lasr_summary_int(sum, "stats.nst", st.nst);
+    lasr_summary_int(sum, "stats.nfe", st.nfe);
+    lasr_summary_int(sum, "stats.nni", st.nni);
+    lasr_summary_int(sum, "stats.ncfn", st.ncfn);
+    lasr_summary_int(sum, "stats.netf", st.netf);
+    lasr_summary_int(sum, "stats.nsetups", st.nsetups);
+    lasr_summary_int(sum, "stats.njev", st.njev);
+    lasr_summary_int(sum, "stats.cvode_restarts", st.nreinit);
+    lasr_summary_str(sum, "stats.cvode_jacobian",
+                     sc.cfg.jacobian == LASR_CHEM_JAC_KLU ? "klu" : "block");
+    free(rows);
+    lasr_chem_scene_free(&sc);
+    return rc;
 }

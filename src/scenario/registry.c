@@ -8,6 +8,8 @@ extern const lasr_key_def lasr_keys_specimen[];
 extern const lasr_key_def lasr_keys_mesostructure[];
 extern const lasr_key_def lasr_keys_chem[];
 extern const lasr_key_def lasr_keys_mech[];
+extern const lasr_key_def lasr_keys_asr_alnaggar2013[];
+int lasr_validate_chem(lasr_ctx *ctx, const lasr_scenario *s);
 int lasr_validate_geometry(lasr_ctx *ctx, const lasr_scenario *s);
 
 static const lasr_key_table tables[] = {
@@ -16,6 +18,7 @@ static const lasr_key_table tables[] = {
     {"mesostructure", lasr_keys_mesostructure, lasr_validate_geometry},
     {"environment, alkali and chemistry solver", lasr_keys_chem, NULL},
     {"material, loading and mechanics solver", lasr_keys_mech, NULL},
+    {"asr model alnaggar2013", lasr_keys_asr_alnaggar2013, lasr_validate_chem},
     {NULL, NULL, NULL},
 };
 
