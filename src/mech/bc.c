@@ -353,8 +353,13 @@ int lasr_bc_free_rigid_modes(lasr_ctx *ctx, const lasr_bc *bc, const lasr_mesh *
              * p = x_c + L (w × t)/|w|². */
             double wxt[3] = {w[1] * t[2] - w[2] * t[1], w[2] * t[0] - w[0] * t[2], w[0] * t[1] - w[1] * t[0]};
             double pt[3];
-            for (int k = 0; k < 3; k++)
+            for (int k = 0; k < 3; k++) {
                 pt[k] = rf.xc[k] + rf.L * wxt[k] / (wn * wn);
+                if (fabs(pt[k]) < 1e-9 * rf.L) /* print round-off as 0 */
+                    pt[k] = 0;
+                if (fabs(w[k]) < 1e-9 * wn)
+                    w[k] = 0;
+            }
             snprintf(s, sizeof s, "rotation about axis (%.3g, %.3g, %.3g) through (%.4g, %.4g, %.4g) mm",
                      w[0] / wn, w[1] / wn, w[2] / wn, pt[0], pt[1], pt[2]);
         }

@@ -17,7 +17,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-static void mm_cross(const double a[3], const double b[3], double o[3])
+static inline void mm_cross(const double a[3], const double b[3], double o[3])
 {
     o[0] = a[1] * b[2] - a[2] * b[1];
     o[1] = a[2] * b[0] - a[0] * b[2];
@@ -25,7 +25,7 @@ static void mm_cross(const double a[3], const double b[3], double o[3])
 }
 
 /* Unit m ⟂ n from the coordinate axis least aligned with n; l = n × m. */
-static void mm_frame(const double n[3], double *R)
+static inline void mm_frame(const double n[3], double *R)
 {
     int k = 0;
     for (int a = 1; a < 3; a++)
@@ -45,7 +45,7 @@ static void mm_frame(const double n[3], double *R)
     memcpy(R + 6, l, 3 * sizeof *R);
 }
 
-static int mm_alloc_facets(lasr_mesh *m)
+static inline int mm_alloc_facets(lasr_mesh *m)
 {
     size_t nf = (size_t)m->n_facets;
     m->facet_node = calloc(2 * nf, sizeof(int64_t));
@@ -61,7 +61,7 @@ static int mm_alloc_facets(lasr_mesh *m)
 }
 
 /* Facet f of tet (a,b,c,d) between local vertices u < v with face point from face `fc`. */
-static void mm_tessellate(lasr_mesh *m)
+static inline void mm_tessellate(lasr_mesh *m)
 {
     static const int edge[12][2] = {{0, 1}, {0, 1}, {0, 2}, {0, 2}, {0, 3}, {0, 3},
                                     {1, 2}, {1, 2}, {1, 3}, {1, 3}, {2, 3}, {2, 3}};
@@ -115,13 +115,13 @@ static void mm_tessellate(lasr_mesh *m)
     }
 }
 
-static double mm_uniform(unsigned long long *s)
+static inline double mm_uniform(unsigned long long *s)
 {
     *s = *s * 6364136223846793005ULL + 1442695040888963407ULL;
     return (double)(*s >> 11) / 9007199254740992.0;
 }
 
-static lasr_mesh *mm_lattice(int nx, int ny, int nz, double h, double jitter, unsigned long long seed)
+static inline lasr_mesh *mm_lattice(int nx, int ny, int nz, double h, double jitter, unsigned long long seed)
 {
     lasr_mesh *m = NULL;
     const int64_t np = (int64_t)(nx + 1) * (ny + 1) * (nz + 1);
@@ -200,7 +200,7 @@ static lasr_mesh *mm_lattice(int nx, int ny, int nz, double h, double jitter, un
 
 /* Two particles i = 0 at xi, j = 1 at xi + len·n, one facet with centroid c and frame
  * (n, m, l) built from n. */
-static lasr_mesh *mm_two_particles(const double xi[3], const double n_in[3], double len,
+static inline lasr_mesh *mm_two_particles(const double xi[3], const double n_in[3], double len,
                                    const double c[3], double area)
 {
     lasr_mesh *m = NULL;
