@@ -1,0 +1,78 @@
+/* plot.c — gnuplot script writer and runner (plot.h).  Columns are addressed by name
+ * through gnuplot's column("name") with the CSV header, so a script stays valid if
+ * columns are added. */
+#include "lasr/plot.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+int lasr_plot_have_gnuplot(void)
+{
+    const char *path = getenv("PATH");
+    if (!path)
+        return 0;
+    char buf[4096];
+    const char *p = path;
+    while (*p) {
+        const char *colon = strchr(p, ':');
+        size_t len = colon ? (size_t)(colon - p) : strlen(p);
+        snprintf(buf, sizeof buf, "%.*s/gnuplot", (int)len, p);
+        if (access(buf, X_OK) == 0)
+            return 1;
+        if (!colon)
+            break;
+        p = colon + 1;
+    }
+    return 0;
+}
+
+int lasr_plot_csv(lasr_ctx *ctx, const char *dir, const char *base, const char *csv_name,
+                  const char *x, const char *xlabel, const char *ylabel, const char *title,
+                  int n, const lasr_plot_series *series, int log_x, int log_y)
+{
+    char gp[4200];
+    snprintf(gp, sizeof gp, "%s/%s.gp", dir, base);
+    FILE *f = fopen(gp, "w");
+    if (!f)
+        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot write: %m", gp);
+    fprintf(f, "# %s.gp — drawn by lasr; run `gnuplot %s.gp` in this folder to redraw %s.png\n", base,
+            base, base);
+    fprintf(f, "set terminal pngcairo size 900,600 noenhanced\nset output '%s.png'\n", base);
+    fprintf(f, "set datafile separator ','\nset key autotitle columnhead\nset grid\n");
+    fprintf(f, "set title '%s'\nset xlabel '%s'\nset ylabel '%s'\nset key left top\n", title, xlabel, ylabel);
+    if (log_x)
+        fprintf(f, "set logscale x\n");
+    if (log_y)
+        fprintf(f, "set logscale y\n");
+    fprintf(f, "plot ");
+    for (int i = 0; i < n; i++)
+        fprintf(f, "%s'%s' using (column('%s')):(column('%s')*%.17g) with linespoints title '%s'", i ? ", \\\n     " : "",
+                csv_name, x, series[i].column, series[i].scale, series[i].title);
+    fprintf(f, "\n");
+    if (fclose(f) != 0)
+        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot write (disk full?)", gp);
+    if (!lasr_plot_have_gnuplot())
+        return LASR_OK;
+    pid_t pid = fork();
+    if (pid < 0)
+        return LASR_OK;
+    if (pid == 0) {
+        if (chdir(dir) != 0)
+            _exit(127);
+        /* gnuplot's own warnings are noise for the user of lasr. */
+        if (!freopen("/dev/null", "w", stderr) || !freopen("/dev/null", "w", stdout))
+            _exit(127);
+        char name[512];
+        snprintf(name, sizeof name, "%s.gp", base);
+        execlp("gnuplot", "gnuplot", name, (char *)NULL);
+        _exit(127);
+    }
+    int st;
+    waitpid(pid, &st, 0);
+    if (!WIFEXITED(st) || WEXITSTATUS(st) != 0)
+        lasr_log(ctx, LASR_LOG_INFO, "gnuplot could not draw %s/%s.png (the script %s.gp is kept)", dir, base, base);
+    return LASR_OK;
+}
