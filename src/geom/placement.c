@@ -7,9 +7,20 @@
  *     |x − x_j| < (d + d_j)/2 + κ·d0
  * for any placed particle j.  Neighbours come from a uniform grid with cells no smaller
  * than d_max + κ·d0 (the largest interaction distance), so only the 27 surrounding
- * cells are searched and the whole placement is O(N).  Random sequential addition jams
- * near a volume fraction of 0.4–0.5; a particle rejected more than the attempt limit
- * ends the placement with LASR_ERR_INPUT and the achieved vs. target fraction.
+ * cells are searched and the whole placement is O(N).
+ *
+ * Late in the packing almost every uniform draw lands in an excluded zone.  A second,
+ * finer grid (cells of about d_min/2) keeps the list of cells that may still receive a
+ * centre: a cell is struck off for good once it lies entirely inside the exclusion ball
+ * (d_s + d_j)/2 + κ·d0 of a placed particle j, d_s the smallest diameter of the sample
+ * (diameters only decrease, so no later particle can use it), or entirely outside the
+ * admissible region of d_s.  When the free cells hold less volume than the admissible
+ * region of the current particle, draws pick a free cell uniformly and a uniform point in
+ * it (cells have equal volume) and are then tested exactly as before.  Both ways sample
+ * uniformly the same admissible set, so the process is the same random sequential
+ * addition, only with fewer wasted draws.  It still jams (near 0.4–0.5 of effective
+ * volume); a particle rejected more than the attempt limit ends the placement with
+ * LASR_ERR_INPUT and the achieved vs. target fraction.
  */
 #include "lasr/geom.h"
 
@@ -65,6 +76,141 @@ static int is_free(const grid *g, const double *x, const double *d, const double
             }
         }
     }
+    return 1;
+}
+
+/* The free-cell grid (see the banner). */
+typedef struct freegrid {
+    double h[3];
+    int64_t n[3];
+    int64_t *list; /* free cells, [0, nfree) */
+    int64_t *pos;  /* position of each cell in list, −1 once struck off */
+    int64_t nfree;
+} freegrid;
+
+static void strike(freegrid *f, int64_t c)
+{
+    int64_t k = f->pos[c];
+    if (k < 0)
+        return;
+    int64_t last = f->list[--f->nfree];
+    f->list[k] = last;
+    f->pos[last] = k;
+    f->pos[c] = -1;
+}
+
+/* 1 if the closed box [lo, hi] meets the admissible centre region of radius r. */
+static int box_admissible(const lasr_specimen *s, double r, double clear, const double *lo,
+                          const double *hi)
+{
+    double m = r + clear;
+    if (s->shape == LASR_SHAPE_CYLINDER) {
+        double R = 0.5 * s->diameter, q = 0.0;
+        if (hi[2] < m || lo[2] > s->height - m)
+            return 0;
+        for (int k = 0; k < 2; k++) { /* distance of the axis from the box, in xy */
+            double t = fmax(lo[k] - R, fmax(R - hi[k], 0.0));
+            q += t * t;
+        }
+        return R - m >= 0 && q <= (R - m) * (R - m);
+    }
+    for (int k = 0; k < 3; k++)
+        if (hi[k] < m || lo[k] > s->size[k] - m)
+            return 0;
+    return 1;
+}
+
+static double admissible_volume(const lasr_specimen *s, double r, double clear)
+{
+    double m = r + clear;
+    if (s->shape == LASR_SHAPE_CYLINDER) {
+        double a = 0.5 * s->diameter - m;
+        return M_PI * a * a * (s->height - 2.0 * m);
+    }
+    return (s->size[0] - 2.0 * m) * (s->size[1] - 2.0 * m) * (s->size[2] - 2.0 * m);
+}
+
+static int freegrid_init(freegrid *f, const lasr_specimen *s, const double *box, double d_s,
+                         double clear, int64_t n_particles)
+{
+    /* Cells of d_s/2, coarsened if needed to at most max(32 n, 2^21) cells (memory). */
+    double h = 0.5 * d_s, vbox = box[0] * box[1] * box[2];
+    double cap = fmax(32.0 * (double)n_particles, 2097152.0);
+    if (vbox / (h * h * h) > cap)
+        h = cbrt(vbox / cap);
+    int64_t cells = 1;
+    for (int k = 0; k < 3; k++) {
+        f->n[k] = (int64_t)ceil(box[k] / h);
+        if (f->n[k] < 1)
+            f->n[k] = 1;
+        f->h[k] = box[k] / (double)f->n[k];
+        cells *= f->n[k];
+    }
+    f->list = malloc((size_t)cells * sizeof *f->list);
+    f->pos = malloc((size_t)cells * sizeof *f->pos);
+    if (!f->list || !f->pos)
+        return LASR_ERR_NOMEM;
+    f->nfree = 0;
+    for (int64_t iz = 0, c = 0; iz < f->n[2]; iz++)
+        for (int64_t iy = 0; iy < f->n[1]; iy++)
+            for (int64_t ix = 0; ix < f->n[0]; ix++, c++) {
+                double lo[3] = {ix * f->h[0], iy * f->h[1], iz * f->h[2]};
+                double hi[3] = {lo[0] + f->h[0], lo[1] + f->h[1], lo[2] + f->h[2]};
+                if (box_admissible(s, 0.5 * d_s, clear, lo, hi)) {
+                    f->pos[c] = f->nfree;
+                    f->list[f->nfree++] = c;
+                } else {
+                    f->pos[c] = -1;
+                }
+            }
+    return LASR_OK;
+}
+
+/* Strike off the cells lying entirely inside the open ball (p, R). */
+static void freegrid_block(freegrid *f, const double *p, double R)
+{
+    int64_t lo[3], hi[3];
+    for (int k = 0; k < 3; k++) {
+        lo[k] = (int64_t)floor((p[k] - R) / f->h[k]);
+        hi[k] = (int64_t)floor((p[k] + R) / f->h[k]);
+        lo[k] = lo[k] < 0 ? 0 : lo[k];
+        hi[k] = hi[k] >= f->n[k] ? f->n[k] - 1 : hi[k];
+    }
+    for (int64_t iz = lo[2]; iz <= hi[2]; iz++) {
+        double z0 = iz * f->h[2] - p[2], z1 = z0 + f->h[2], dz = fmax(z0 * z0, z1 * z1);
+        for (int64_t iy = lo[1]; iy <= hi[1]; iy++) {
+            double y0 = iy * f->h[1] - p[1], y1 = y0 + f->h[1], dy = fmax(y0 * y0, y1 * y1);
+            for (int64_t ix = lo[0]; ix <= hi[0]; ix++) {
+                double x0 = ix * f->h[0] - p[0], x1 = x0 + f->h[0], dx = fmax(x0 * x0, x1 * x1);
+                /* farthest corner inside the ball: the whole (convex) cell is */
+                if (dx + dy + dz < R * R)
+                    strike(f, (iz * f->n[1] + iy) * f->n[0] + ix);
+            }
+        }
+    }
+}
+
+/* Uniform point in a uniformly chosen free cell. */
+static void draw_free(const freegrid *f, gsl_rng *rng, double *p)
+{
+    int64_t c = f->list[(int64_t)gsl_rng_uniform_int(rng, (unsigned long)f->nfree)];
+    int64_t ix = c % f->n[0], iy = (c / f->n[0]) % f->n[1], iz = c / (f->n[0] * f->n[1]);
+    p[0] = ((double)ix + gsl_rng_uniform(rng)) * f->h[0];
+    p[1] = ((double)iy + gsl_rng_uniform(rng)) * f->h[1];
+    p[2] = ((double)iz + gsl_rng_uniform(rng)) * f->h[2];
+}
+
+/* 1 if a centre at p keeps the sphere of radius r clear of the surface. */
+static int inside(const lasr_specimen *s, double r, double clear, const double *p)
+{
+    double m = r + clear;
+    if (s->shape == LASR_SHAPE_CYLINDER) {
+        double R = 0.5 * s->diameter, dx = p[0] - R, dy = p[1] - R;
+        return p[2] >= m && p[2] <= s->height - m && dx * dx + dy * dy <= (R - m) * (R - m);
+    }
+    for (int k = 0; k < 3; k++)
+        if (p[k] < m || p[k] > s->size[k] - m)
+            return 0;
     return 1;
 }
 
@@ -139,6 +285,15 @@ int lasr_place_aggregates(lasr_ctx *ctx, const lasr_geom_config *cfg, int64_t n,
     }
     for (int64_t c = 0; c < cells; c++)
         g.head[c] = -1;
+    freegrid fg = {{0}, {0}, NULL, NULL, 0};
+    if (freegrid_init(&fg, s, box, d[n - 1], clear, n)) {
+        free(g.head);
+        free(g.next);
+        free(fg.list);
+        free(fg.pos);
+        return lasr_error(ctx, LASR_ERR_NOMEM, "placement: out of memory for the free-cell grid");
+    }
+    double hcell = fg.h[0] * fg.h[1] * fg.h[2];
 
     int status = LASR_OK;
     double vol_placed = 0.0, vol_target = 0.0, vspec = lasr_specimen_volume(s);
@@ -147,11 +302,18 @@ int lasr_place_aggregates(lasr_ctx *ctx, const lasr_geom_config *cfg, int64_t n,
     for (int64_t i = 0; i < n; i++) {
         double p[3];
         int64_t attempt = 0;
+        double vadm = admissible_volume(s, 0.5 * d[i], clear);
         for (;;) {
-            draw_centre(s, 0.5 * d[i], clear, rng, p);
-            if (is_free(&g, x, d, p, d[i], gap))
-                break;
-            if (++attempt >= max_attempts) {
+            if (fg.nfree > 0 && (double)fg.nfree * hcell < vadm) {
+                draw_free(&fg, rng, p);
+                if (inside(s, 0.5 * d[i], clear, p) && is_free(&g, x, d, p, d[i], gap))
+                    break;
+            } else if (fg.nfree > 0) {
+                draw_centre(s, 0.5 * d[i], clear, rng, p);
+                if (is_free(&g, x, d, p, d[i], gap))
+                    break;
+            }
+            if (++attempt >= max_attempts || fg.nfree == 0) {
                 status = lasr_error(
                     ctx, LASR_ERR_INPUT,
                     "placement jammed: aggregate %lld of %lld (d = %.3g mm) rejected %lld times; "
@@ -169,9 +331,12 @@ int lasr_place_aggregates(lasr_ctx *ctx, const lasr_geom_config *cfg, int64_t n,
         g.next[i] = g.head[c];
         g.head[c] = i;
         vol_placed += M_PI / 6.0 * d[i] * d[i] * d[i];
+        freegrid_block(&fg, p, 0.5 * (d[n - 1] + d[i]) + gap);
     }
 done:
     free(g.head);
     free(g.next);
+    free(fg.list);
+    free(fg.pos);
     return status;
 }
