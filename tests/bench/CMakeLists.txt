@@ -8,3 +8,18 @@ target_include_directories(bench_linsolve PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_options(bench_linsolve PRIVATE ${LASR_WARNINGS})
 set_target_properties(bench_linsolve PROPERTIES LINKER_LANGUAGE CXX
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+
+# Mechanics (issue 3): assembly and one elastic equilibrium of a generated specimen.
+add_executable(bench_mech bench_mech.c)
+target_link_libraries(bench_mech PRIVATE lasr_lib)
+target_include_directories(bench_mech PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/models)
+target_compile_options(bench_mech PRIVATE ${LASR_WARNINGS})
+set_target_properties(bench_mech PROPERTIES LINKER_LANGUAGE CXX
+  RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+
+# Mesh generation (issue 2): wall time per stage and peak RSS of lasr_mesh_generate.
+add_executable(bench_mesh bench_mesh.c)
+target_link_libraries(bench_mesh PRIVATE lasr_lib)
+target_compile_options(bench_mesh PRIVATE ${LASR_WARNINGS})
+set_target_properties(bench_mesh PROPERTIES LINKER_LANGUAGE CXX
+  RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
