@@ -50,6 +50,14 @@ static int64_t cell_index(const grid *g, const double *x)
            + cell_coord(g, 0, x[0]);
 }
 
+/* The 27 neighbour offsets, nearest first: most draws late in the packing are rejected,
+ * and the conflict is usually in the draw's own cell, so it is found early. */
+static const signed char NEIGHBOUR[27][3] = {
+    {0, 0, 0},    {-1, 0, 0},  {1, 0, 0},   {0, -1, 0},  {0, 1, 0},   {0, 0, -1},  {0, 0, 1},
+    {-1, -1, 0},  {1, -1, 0},  {-1, 1, 0},  {1, 1, 0},   {-1, 0, -1}, {1, 0, -1},  {-1, 0, 1},
+    {1, 0, 1},    {0, -1, -1}, {0, 1, -1},  {0, -1, 1},  {0, 1, 1},   {-1, -1, -1}, {1, -1, -1},
+    {-1, 1, -1},  {1, 1, -1},  {-1, -1, 1}, {1, -1, 1},  {-1, 1, 1},  {1, 1, 1}};
+
 /* 1 if a sphere of diameter di at p keeps the gap to every placed particle. */
 static int is_free(const grid *g, const double *x, const double *d, const double *p, double di,
                    double gap)
@@ -57,23 +65,15 @@ static int is_free(const grid *g, const double *x, const double *d, const double
     int64_t c[3];
     for (int k = 0; k < 3; k++)
         c[k] = cell_coord(g, k, p[k]);
-    for (int64_t iz = c[2] - 1; iz <= c[2] + 1; iz++) {
-        if (iz < 0 || iz >= g->n[2])
+    for (int q = 0; q < 27; q++) {
+        int64_t ix = c[0] + NEIGHBOUR[q][0], iy = c[1] + NEIGHBOUR[q][1], iz = c[2] + NEIGHBOUR[q][2];
+        if (ix < 0 || ix >= g->n[0] || iy < 0 || iy >= g->n[1] || iz < 0 || iz >= g->n[2])
             continue;
-        for (int64_t iy = c[1] - 1; iy <= c[1] + 1; iy++) {
-            if (iy < 0 || iy >= g->n[1])
-                continue;
-            for (int64_t ix = c[0] - 1; ix <= c[0] + 1; ix++) {
-                if (ix < 0 || ix >= g->n[0])
-                    continue;
-                for (int64_t j = g->head[(iz * g->n[1] + iy) * g->n[0] + ix]; j >= 0;
-                     j = g->next[j]) {
-                    double dx = p[0] - x[3 * j], dy = p[1] - x[3 * j + 1], dz = p[2] - x[3 * j + 2];
-                    double s = 0.5 * (di + d[j]) + gap;
-                    if (dx * dx + dy * dy + dz * dz < s * s)
-                        return 0;
-                }
-            }
+        for (int64_t j = g->head[(iz * g->n[1] + iy) * g->n[0] + ix]; j >= 0; j = g->next[j]) {
+            double dx = p[0] - x[3 * j], dy = p[1] - x[3 * j + 1], dz = p[2] - x[3 * j + 2];
+            double s = 0.5 * (di + d[j]) + gap;
+            if (dx * dx + dy * dy + dz * dz < s * s)
+                return 0;
         }
     }
     return 1;
@@ -296,6 +296,7 @@ int lasr_place_aggregates(lasr_ctx *ctx, const lasr_geom_config *cfg, int64_t n,
     double hcell = fg.h[0] * fg.h[1] * fg.h[2];
 
     int status = LASR_OK;
+    int64_t draws = 0;
     double vol_placed = 0.0, vol_target = 0.0, vspec = lasr_specimen_volume(s);
     for (int64_t i = 0; i < n; i++)
         vol_target += M_PI / 6.0 * d[i] * d[i] * d[i];
@@ -332,7 +333,11 @@ int lasr_place_aggregates(lasr_ctx *ctx, const lasr_geom_config *cfg, int64_t n,
         g.head[c] = i;
         vol_placed += M_PI / 6.0 * d[i] * d[i] * d[i];
         freegrid_block(&fg, p, 0.5 * (d[n - 1] + d[i]) + gap);
+        draws += attempt + 1;
     }
+    lasr_log(ctx, LASR_LOG_DEBUG, "placement: %lld draws for %lld aggregates, %lld of %lld fine cells free",
+             (long long)draws, (long long)n, (long long)fg.nfree,
+             (long long)(fg.n[0] * fg.n[1] * fg.n[2]));
 done:
     free(g.head);
     free(g.next);

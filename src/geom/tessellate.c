@@ -30,6 +30,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
 
 /* Local (a, b, k): edge a-b, face opposite k; 0-based version of mesh.h's table. */
 static const int FACET[12][3] = {{0, 1, 2}, {0, 1, 3}, {0, 2, 1}, {0, 2, 3},
@@ -151,6 +152,24 @@ static void frame(const double *n, double *m, double *l)
     cross3(n, m, l);
 }
 
+/* Facet arrays of large meshes run to gigabytes, and filling them is bound by the
+ * first-touch page faults (expensive under virtualisation).  Arrays above 8 MiB are
+ * aligned to 2 MiB and offered to transparent huge pages (512× fewer faults); the
+ * memory is released with free() as usual. */
+static void *big_alloc(size_t bytes)
+{
+    const size_t huge = (size_t)2 << 20;
+    if (bytes < 4 * huge)
+        return malloc(bytes ? bytes : 1);
+    size_t rounded = (bytes + huge - 1) / huge * huge;
+    void *p = aligned_alloc(huge, rounded);
+#ifdef MADV_HUGEPAGE
+    if (p)
+        madvise(p, rounded, MADV_HUGEPAGE); /* advice only: failure changes nothing */
+#endif
+    return p;
+}
+
 static void free_facets(lasr_mesh *m)
 {
     free(m->facet_node);
@@ -173,14 +192,14 @@ int lasr_tessellate(lasr_ctx *ctx, lasr_mesh *m)
         return lasr_error(ctx, LASR_ERR_INPUT, "tessellation: the mesh has no tetrahedra");
     free_facets(m);
     size_t nf = (size_t)(12 * m->n_tets);
-    m->facet_node = malloc(2 * nf * sizeof *m->facet_node);
-    m->facet_vertex = malloc(9 * nf * sizeof *m->facet_vertex);
-    m->facet_area = malloc(nf * sizeof *m->facet_area);
-    m->facet_area_vec = malloc(3 * nf * sizeof *m->facet_area_vec);
-    m->facet_centroid = malloc(3 * nf * sizeof *m->facet_centroid);
-    m->facet_frame = malloc(9 * nf * sizeof *m->facet_frame);
-    m->facet_length = malloc(nf * sizeof *m->facet_length);
-    m->facet_vol = malloc(2 * nf * sizeof *m->facet_vol);
+    m->facet_node = big_alloc(2 * nf * sizeof *m->facet_node);
+    m->facet_vertex = big_alloc(9 * nf * sizeof *m->facet_vertex);
+    m->facet_area = big_alloc(nf * sizeof *m->facet_area);
+    m->facet_area_vec = big_alloc(3 * nf * sizeof *m->facet_area_vec);
+    m->facet_centroid = big_alloc(3 * nf * sizeof *m->facet_centroid);
+    m->facet_frame = big_alloc(9 * nf * sizeof *m->facet_frame);
+    m->facet_length = big_alloc(nf * sizeof *m->facet_length);
+    m->facet_vol = big_alloc(2 * nf * sizeof *m->facet_vol);
     if (!m->facet_node || !m->facet_vertex || !m->facet_area || !m->facet_area_vec
         || !m->facet_centroid || !m->facet_frame || !m->facet_length || !m->facet_vol) {
         free_facets(m);

@@ -53,7 +53,7 @@ int main(int argc, char **argv)
 
     lasr_ctx *ctx = NULL;
     lasr_ctx_create(&ctx);
-    ctx->log_level = LASR_LOG_QUIET;
+    ctx->log_level = getenv("LASR_BENCH_DEBUG") ? LASR_LOG_DEBUG : LASR_LOG_QUIET;
     lasr_timings t = {0};
     lasr_mesh *m = NULL;
     double t0 = lasr_wtime();
