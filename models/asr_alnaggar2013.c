@@ -191,13 +191,19 @@ double lasr_asr_one_minus_zeta(double s)
         return 0.0;
     if (s >= 1.0)
         return 1.0;
-    if (s >= 1e-6)
-        return 1.0 - lasr_asr_zeta(s);
-    /* s = 3u² − 2u³ with u = 1 − ζ: start from the series u ≈ a(1 + a/3), a = √(s/3)
-     * (relative error O(a²) ≤ 4e-7) and take one Newton step (error squared). */
-    double a = sqrt(s / 3.0), u = a * (1.0 + a / 3.0);
-    u -= (3.0 * u * u - 2.0 * u * u * u - s) / (6.0 * u * (1.0 - u));
-    return u;
+    double u;
+    if (s >= 1e-6) {
+        u = 1.0 - lasr_asr_zeta(s);
+        if (s >= 0.5)
+            return u;
+    } else {
+        /* series u ≈ a(1 + a/3), a = √(s/3), relative error O(a²) ≤ 4e-7 */
+        double a = sqrt(s / 3.0);
+        u = a * (1.0 + a / 3.0);
+    }
+    /* One Newton step on s = 3u² − 2u³ (u = 1 − ζ) squares the relative error: the
+     * arccos form alone keeps only ~1e-10 of 1 − ζ near s = 1e-6 (arccos is steep at −1). */
+    return u - (3.0 * u * u - 2.0 * u * u * u - s) / (6.0 * u * (1.0 - u));
 }
 
 double lasr_asr_reacted(double s)
