@@ -1,4 +1,5 @@
-/* keys_mech.c — scenario keys of the material, the loading and the linear solver. */
+/* keys_mech.c — scenario keys of the material, the loading, the supports and the
+ * mechanics solvers (Newton driver and sparse linear solver). */
 #include "lasr/schema.h"
 
 const lasr_key_def lasr_keys_mech[] = {
@@ -10,6 +11,20 @@ const lasr_key_def lasr_keys_mech[] = {
      "sustained compressive stress along z (0 = free)"},
     {"loading.imposed_eigenstrain", LASR_T_DOUBLE, "0", -0.1, 0.1, 0, "-", NULL,
      "uniform normal eigenstrain on every facet, for verification scenes (0 = off)"},
+    {"loading.axial_strain", LASR_T_DOUBLE, "0", -0.05, 0.05, 0, "-", NULL,
+     "imposed displacement of the top platen relative to the bottom one over the height "
+     "(negative = compression; needs boundary.platens sliding or fixed; 0 = off)"},
+    {"boundary.platens", LASR_T_ENUM, "none", 0, 0, 0, "", "none|sliding|fixed",
+     "supports of the z end faces: none (free body, only the 6 rigid-body modes removed), "
+     "sliding (frictionless: only u_z prescribed on the face nodes) or fixed (glued: u_x = u_y = 0, "
+     "theta = 0 as well)"},
+    {"solver.newton_method", LASR_T_ENUM, "modified", 0, 0, 0, "", "modified|full",
+     "modified: the elastic stiffness factorized once and kept over iterations and steps; "
+     "full: the facet-law tangent refactorized every iteration"},
+    {"solver.newton_max_iter", LASR_T_INT, "50", 1, 100000, 0, "-", NULL,
+     "Newton iterations (linear solves) per equilibrium"},
+    {"solver.newton_rtol", LASR_T_DOUBLE, "1e-8", 1e-15, 1e-1, 0, "-", NULL,
+     "Newton residual tolerance relative to the force scale (loads or reactions)"},
     {"solver.linear", LASR_T_ENUM, "auto", 0, 0, 0, "", "klu|cholmod|auto",
      "sparse direct solver of the mechanics"},
     {NULL, 0, NULL, 0, 0, 0, NULL, NULL, NULL},
