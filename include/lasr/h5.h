@@ -13,6 +13,8 @@ typedef struct lasr_h5 lasr_h5;
 int lasr_h5_create(lasr_ctx *ctx, const char *path, lasr_h5 **out);
 /* Flush, close and rename into place. */
 int lasr_h5_close(lasr_ctx *ctx, lasr_h5 **h5);
+/* Deflate level for datasets written from now on (0 = none; default 1). */
+void lasr_h5_set_compression(lasr_h5 *h5, int level);
 /* Close and delete the temporary file (error path). NULL-safe. */
 void lasr_h5_abort(lasr_h5 **h5);
 /* Datasets (intermediate groups are created): rank 1 or 2, dims[0] rows × dims[1]. */

@@ -21,4 +21,13 @@ int lasr_xdmf_write(lasr_ctx *ctx, const char *xdmf_path, const char *h5_file_na
                     const lasr_mesh *m, int n_static, const lasr_xdmf_field *stat,
                     int n_steps, const double *t_days, int n_fields, const lasr_xdmf_field *fields);
 
+/* Time series of ONE grid (particles: on_facets = 0, or facets: 1): a Temporal collection
+ * of Uniform grids, each with the shared topology/geometry, a Time and its fields — the
+ * layout meshio's TimeSeriesReader and ParaView both read.  Static fields of that grid
+ * are repeated in every step (they are references into the HDF5 file, not copies). */
+int lasr_xdmf_write_series(lasr_ctx *ctx, const char *xdmf_path, const char *h5_file_name,
+                           const lasr_mesh *m, int on_facets, int n_static,
+                           const lasr_xdmf_field *stat, int n_steps, const double *t_days,
+                           int n_fields, const lasr_xdmf_field *fields);
+
 #endif

@@ -35,11 +35,12 @@ static runner_fn pick_runner(lasr_ctx *ctx, const lasr_scenario *s, int study)
         return NULL;
     }
     if (chem) {
-        lasr_scn_key_error(ctx, s, "physics.chemistry",
-                           "coupled chemo-mechanical runs are not implemented yet; set "
-                           "physics.chemistry: false (mechanics only) or physics.mechanics: none "
-                           "(chemistry only)");
-        return NULL;
+        if (lasr_scn_num(s, "loading.ring_thickness_mm") > 0.0) {
+            lasr_scn_key_error(ctx, s, "loading.ring_thickness_mm",
+                               "passive restraint by a steel ring is not implemented yet (0 = none)");
+            return NULL;
+        }
+        return lasr_run_coupled;
     }
     return lasr_run_mechanics;
 }

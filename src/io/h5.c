@@ -11,6 +11,7 @@
 
 struct lasr_h5 {
     hid_t file;
+    int deflate;
     char path[4096];
     char tmp[4200];
 };
@@ -22,6 +23,7 @@ int lasr_h5_create(lasr_ctx *ctx, const char *path, lasr_h5 **out)
         return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
     snprintf(h->path, sizeof h->path, "%s", path);
     snprintf(h->tmp, sizeof h->tmp, "%s.tmp", path);
+    h->deflate = 1;
     h->file = H5Fcreate(h->tmp, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
     if (h->file < 0) {
         free(h);
@@ -47,6 +49,8 @@ int lasr_h5_close(lasr_ctx *ctx, lasr_h5 **hp)
     *hp = NULL;
     return rc;
 }
+
+void lasr_h5_set_compression(lasr_h5 *h5, int level) { h5->deflate = level < 0 ? 0 : level > 9 ? 9 : level; }
 
 void lasr_h5_abort(lasr_h5 **hp)
 {
@@ -106,10 +110,10 @@ static int write_dataset(lasr_ctx *ctx, lasr_h5 *h, const char *dset, int rank, 
     hid_t space = H5Screate_simple(rank, hd, NULL);
     hid_t plist = H5Pcreate(H5P_DATASET_CREATE);
     /* Chunked + deflate for large arrays keeps mesh files small; tiny ones stay contiguous. */
-    if (hd[0] * hd[1] > 4096) {
+    if (h->deflate > 0 && hd[0] * hd[1] > 4096) {
         hsize_t chunk[2] = {hd[0] < 65536 ? hd[0] : 65536, hd[1]};
         H5Pset_chunk(plist, rank, chunk);
-        H5Pset_deflate(plist, 1);
+        H5Pset_deflate(plist, (unsigned)h->deflate);
     }
     hid_t d = H5Dcreate2(h->file, dset, file_type, space, H5P_DEFAULT, plist, H5P_DEFAULT);
     int bad = d < 0;

@@ -36,12 +36,17 @@ static void attribute(FILE *f, int indent, const lasr_xdmf_field *fl, int64_t n,
     fprintf(f, "%*s</Attribute>\n", indent, "");
 }
 
+/* The grids selected by mask (1 particles, 2 facets); with time >= 0 (step >= 0) each
+ * grid carries its Time element. */
 static void grids(FILE *f, int indent, const char *h5, const lasr_mesh *m, int n_static,
-                  const lasr_xdmf_field *stat, int step, int n_fields, const lasr_xdmf_field *fields)
+                  const lasr_xdmf_field *stat, int step, int n_fields, const lasr_xdmf_field *fields,
+                  int mask, double time)
 {
     char path[512];
     for (int g = 0; g < 2; g++) {
         int facets = g == 1;
+        if (!(mask & (1 << g)))
+            continue;
         int64_t n = facets ? m->n_facets : m->n_particles;
         fprintf(f, "%*s<Grid Name=\"%s\" GridType=\"Uniform\">\n", indent, "", facets ? "facets" : "particles");
         if (facets) {
@@ -60,6 +65,8 @@ static void grids(FILE *f, int indent, const char *h5, const lasr_mesh *m, int n
             data_item(f, indent + 4, n, 3, "Float", 8, h5, "/mesh/particles/x");
         }
         fprintf(f, "%*s</Geometry>\n", indent + 2, "");
+        if (time >= 0.0)
+            fprintf(f, "%*s<Time Value=\"%.10g\"/>\n", indent + 2, "", time);
         for (int k = 0; k < n_static; k++)
             if (stat[k].on_facets == facets)
                 attribute(f, indent + 2, &stat[k], n, h5, stat[k].h5_pattern);
@@ -84,19 +91,44 @@ int lasr_xdmf_write(lasr_ctx *ctx, const char *xdmf_path, const char *h5_file_na
     fprintf(f, "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n  <Domain>\n");
     if (n_steps <= 0) {
         fprintf(f, "    <Grid Name=\"mesh\" GridType=\"Collection\" CollectionType=\"Spatial\">\n");
-        grids(f, 6, h5_file_name, m, n_static, stat, -1, 0, NULL);
+        grids(f, 6, h5_file_name, m, n_static, stat, -1, 0, NULL, 3, -1.0);
         fprintf(f, "    </Grid>\n");
     } else {
         fprintf(f, "    <Grid Name=\"steps\" GridType=\"Collection\" CollectionType=\"Temporal\">\n");
         for (int s = 0; s < n_steps; s++) {
             fprintf(f, "      <Grid Name=\"step%d\" GridType=\"Collection\" CollectionType=\"Spatial\">\n", s);
             fprintf(f, "        <Time Value=\"%.10g\"/>\n", t_days[s]);
-            grids(f, 8, h5_file_name, m, n_static, stat, s, n_fields, fields);
+            grids(f, 8, h5_file_name, m, n_static, stat, s, n_fields, fields, 3, -1.0);
             fprintf(f, "      </Grid>\n");
         }
         fprintf(f, "    </Grid>\n");
     }
     fprintf(f, "  </Domain>\n</Xdmf>\n");
+    int bad = ferror(f);
+    bad |= fclose(f) != 0;
+    if (bad || rename(tmp, xdmf_path) != 0) {
+        unlink(tmp);
+        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot write (disk full?)", xdmf_path);
+    }
+    return LASR_OK;
+}
+
+int lasr_xdmf_write_series(lasr_ctx *ctx, const char *xdmf_path, const char *h5_file_name,
+                           const lasr_mesh *m, int on_facets, int n_static,
+                           const lasr_xdmf_field *stat, int n_steps, const double *t_days,
+                           int n_fields, const lasr_xdmf_field *fields)
+{
+    char tmp[4200];
+    snprintf(tmp, sizeof tmp, "%s.tmp", xdmf_path);
+    FILE *f = fopen(tmp, "w");
+    if (!f)
+        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot write: %m", tmp);
+    fprintf(f, "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n  <Domain>\n");
+    fprintf(f, "    <Grid Name=\"%s\" GridType=\"Collection\" CollectionType=\"Temporal\">\n",
+            on_facets ? "facets" : "particles");
+    for (int s = 0; s < n_steps; s++)
+        grids(f, 6, h5_file_name, m, n_static, stat, s, n_fields, fields, on_facets ? 2 : 1, t_days[s]);
+    fprintf(f, "    </Grid>\n  </Domain>\n</Xdmf>\n");
     int bad = ferror(f);
     bad |= fclose(f) != 0;
     if (bad || rename(tmp, xdmf_path) != 0) {

@@ -9,6 +9,7 @@ extern const lasr_key_def lasr_keys_mesostructure[];
 extern const lasr_key_def lasr_keys_chem[];
 extern const lasr_key_def lasr_keys_mech[];
 extern const lasr_key_def lasr_keys_asr_alnaggar2013[];
+extern const lasr_key_def lasr_keys_couple[];
 int lasr_validate_chem(lasr_ctx *ctx, const lasr_scenario *s);
 int lasr_validate_geometry(lasr_ctx *ctx, const lasr_scenario *s);
 
@@ -19,6 +20,7 @@ static const lasr_key_table tables[] = {
     {"environment, alkali and chemistry solver", lasr_keys_chem, NULL},
     {"material, loading and mechanics solver", lasr_keys_mech, NULL},
     {"asr model alnaggar2013", lasr_keys_asr_alnaggar2013, lasr_validate_chem},
+    {"chemo-mechanical coupling", lasr_keys_couple, NULL},
     {NULL, NULL, NULL},
 };
 

@@ -1,0 +1,21 @@
+/* keys_couple.c — scenario keys of the staggered chemo-mechanical loop (asr.md §7):
+ * slow-time step control and the passive restraint of the specimen. */
+#include "lasr/schema.h"
+
+const lasr_key_def lasr_keys_couple[] = {
+    {"coupling.max_eigenstrain_increment", LASR_T_DOUBLE, "2e-5", 1e-9, 1e-2, 0, "-", NULL,
+     "target largest increment of a facet eigenstrain per coupling step (step-size control)"},
+    {"coupling.dt_initial_days", LASR_T_DOUBLE, "0.5", 1e-6, 1e4, 0, "day", NULL,
+     "first coupling step"},
+    {"coupling.dt_min_days", LASR_T_DOUBLE, "1e-3", 1e-8, 1e4, 0, "day", NULL,
+     "smallest coupling step (the step grows again when the eigenstrain increments are small)"},
+    {"coupling.dt_max_days", LASR_T_DOUBLE, "7", 1e-6, 1e5, 0, "day", NULL,
+     "largest coupling step"},
+    {"coupling.max_substeps", LASR_T_INT, "64", 1, 1e6, 0, "-", NULL,
+     "an equilibrium that fails is retried with the eigenstrain increment cut into up to this many sub-increments"},
+    {"loading.ring_thickness_mm", LASR_T_DOUBLE, "0", 0, 100, 0, "mm", NULL,
+     "passive lateral restraint by a steel ring around a cylinder (0 = none)"},
+    {"loading.ring_E_MPa", LASR_T_DOUBLE, "200000", 1, 1e7, 0, "MPa", NULL,
+     "Young's modulus of the restraining ring"},
+    {NULL, 0, NULL, 0, 0, 0, NULL, NULL, NULL},
+};

@@ -1,0 +1,430 @@
+/* run_coupled.c — the staggered chemo-mechanical ASR loop (asr.md §7), `lasr run` for
+ * scenes with physics.mechanics: elastic and physics.chemistry: true.
+ *
+ * Per slow-time step [t_n, t_n+1]:
+ *   1. CVODE advances every aggregate's clock and imbibed water (chem module), stopping
+ *      exactly at history breakpoints and output times;
+ *   2. ΔD per aggregate (seed Eq. 6) becomes the facet eigenstrain
+ *      ε_N⁰ = ⟨ΔD_i/2 + ΔD_j/2 − δ_c⟩₊ / ℓ  (+ loading.imposed_eigenstrain), ΔD = 0 on
+ *      boundary nodes;
+ *   3. quasi-static equilibrium from the last converged state (Newton over the facet law;
+ *      a failure is retried with the eigenstrain increment cut into sub-increments);
+ *   4. at output times: a series row and the fields.
+ * Step size: Δt_{n+1} = Δt_n · clamp(0.9 tol/max_f |Δε_N⁰|, 1/2, 2), within
+ * [dt_min, dt_max], and shortened to land exactly on output times.  CVODE cannot step
+ * back, so the step is never rejected for its eigenstrain increment; the controller acts
+ * on the next step, and the mechanics sub-increments absorb a hard step.
+ * Expansion is measured as in the laboratory (lasr_mech_specimen_strain: relative
+ * displacement of end and side faces) relative to the loaded state at t = 0, so the
+ * instantaneous elastic strain of a sustained load is not counted as ASR expansion.
+ * Loads: free (only the six rigid-body modes removed) or a sustained axial compressive
+ * stress (pressure on the top face, sliding support of the bottom face).
+ * Mechanics feeds nothing back into the chemistry in this model (Alnaggar et al. 2013
+ * as implemented here): the gel swells the same whatever the confinement.
+ */
+#include "lasr/run.h"
+
+#include "asr_alnaggar2013.h"
+#include "couple_output.h"
+#include "facet_elastic.h"
+#include "lasr/chem.h"
+#include "lasr/csv.h"
+#include "lasr/geom.h"
+#include "lasr/mech.h"
+#include "lasr/plot.h"
+#include "run_chem.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+enum { C_T, C_TC, C_RH, C_ALPHA, C_WATER, C_EAX, C_ELAT, C_EVOL, C_WALL, N_COLS };
+static const char *const cols[N_COLS] = {
+    "t_days", "T_C", "rh", "reaction_degree", "imbibed_water_kg_m3",
+    "eps_axial", "eps_lateral", "eps_vol", "wall_s",
+};
+
+typedef struct coupled {
+    lasr_mesh *mesh;
+    lasr_chem_scene sc;     /* model parameters, environment, aggregate sizes (from the mesh) */
+    lasr_chem *chem;
+    int64_t *agg;           /* [sc.n] particle index of aggregate k */
+    lasr_mech *me;
+    lasr_facet_elastic_params elastic;
+    lasr_facet_law law;
+    lasr_newton *nt;
+    lasr_bc *bc;
+    double *q, *q_last;     /* [ndof] current and last converged DOFs */
+    double *eps0, *eps0_last, *eps0_try; /* [n_facets] */
+    double *dD, *alpha, *water;          /* [n_particles] (0 at boundary nodes) */
+    double *buf;            /* [3 sc.n] chemistry observables */
+    double imposed;         /* loading.imposed_eigenstrain */
+    double eps_ref[3];      /* specimen strain of the loaded state at t = 0 */
+    double *rows;           /* [cap_rows × N_COLS] */
+    int n_rows, cap_rows;
+    int64_t steps, substeps;
+} coupled;
+
+static void coupled_free(coupled *c)
+{
+    lasr_newton_destroy(&c->nt);
+    lasr_bc_destroy(&c->bc);
+    lasr_mech_destroy(&c->me);
+    lasr_chem_destroy(&c->chem);
+    lasr_chem_scene_free(&c->sc);
+    lasr_mesh_destroy(&c->mesh);
+    free(c->agg);
+    free(c->q);
+    free(c->q_last);
+    free(c->eps0);
+    free(c->eps0_last);
+    free(c->eps0_try);
+    free(c->dD);
+    free(c->alpha);
+    free(c->water);
+    free(c->buf);
+    free(c->rows);
+}
+
+/* Chemistry on the mesh's aggregates: the scene's parameters and environment, with the
+ * sieve-sampled sizes replaced by the diameters of the placed particles. */
+static int setup_chemistry(lasr_ctx *ctx, const lasr_scenario *s, lasr_timings *t, coupled *c)
+{
+    lasr_timings scratch = {0};
+    int rc = lasr_chem_scene_setup(ctx, s, &scratch, &c->sc);
+    if (rc)
+        return rc;
+    (void)t;
+    const lasr_mesh *m = c->mesh;
+    int64_t n = 0;
+    for (int64_t i = 0; i < m->n_particles; i++)
+        n += m->surface[i] == 0;
+    free(c->sc.D);
+    c->sc.D = malloc((size_t)(n + 1) * sizeof(double));
+    c->agg = malloc((size_t)(n + 1) * sizeof(int64_t));
+    c->buf = malloc((size_t)(3 * n + 1) * sizeof(double));
+    if (!c->sc.D || !c->agg || !c->buf)
+        return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory for %lld aggregates", (long long)n);
+    int64_t k = 0;
+    for (int64_t i = 0; i < m->n_particles; i++)
+        if (m->surface[i] == 0) {
+            c->agg[k] = i;
+            c->sc.D[k++] = m->d[i];
+        }
+    c->sc.n = n;
+    c->sc.volume_mm3 = m->volume_specimen;
+    /* CVODE must not step over a coupling step: cap its step at the largest one. */
+    double dt_max = lasr_scn_num(s, "coupling.dt_max_days");
+    if (c->sc.cfg.max_step_days <= 0 || c->sc.cfg.max_step_days > dt_max)
+        c->sc.cfg.max_step_days = dt_max;
+    return lasr_chem_create(ctx, &c->sc.cfg, c->sc.env, n, c->sc.D, &c->chem);
+}
+
+static int setup_mechanics(lasr_ctx *ctx, const lasr_scenario *s, coupled *c)
+{
+    const lasr_mesh *m = c->mesh;
+    int rc = lasr_mech_create(ctx, m, &c->me);
+    if (rc)
+        return rc;
+    c->elastic.E0 = lasr_scn_num(s, "material.E0_MPa");
+    c->elastic.alpha = lasr_scn_num(s, "material.alpha");
+    c->law.ops = &lasr_facet_law_elastic;
+    c->law.params = &c->elastic;
+    lasr_newton_opts o;
+    lasr_newton_opts_default(&o);
+    int kind = lasr_linsolve_kind_parse(lasr_scn_str(s, "solver.linear"));
+    rc = lasr_newton_create(ctx, c->me, &c->law, (lasr_linsolve_kind)kind, &o, &c->nt);
+    if (rc)
+        return rc;
+    int64_t ndof = lasr_mech_ndof(c->me);
+    rc = lasr_bc_create(ctx, ndof, &c->bc);
+    if (rc)
+        return rc;
+    double sigma = lasr_scn_num(s, "loading.axial_stress_MPa");
+    if (sigma > 0.0) {
+        double area;
+        if ((rc = lasr_bc_platen(ctx, c->bc, m, LASR_SURF_ZMIN, LASR_PLATEN_SLIDING, 0.0)))
+            return rc;
+        if ((rc = lasr_bc_pressure(ctx, c->bc, m, LASR_SURF_ZMAX, sigma, &area)))
+            return rc;
+    }
+    if ((rc = lasr_bc_remove_rigid_modes(ctx, c->bc, m, NULL)))
+        return rc;
+    int64_t np = m->n_particles, nf = m->n_facets;
+    c->q = calloc((size_t)ndof, sizeof(double));
+    c->q_last = calloc((size_t)ndof, sizeof(double));
+    c->eps0 = calloc((size_t)nf, sizeof(double));
+    c->eps0_last = calloc((size_t)nf, sizeof(double));
+    c->eps0_try = calloc((size_t)nf, sizeof(double));
+    c->dD = calloc((size_t)np, sizeof(double));
+    c->alpha = calloc((size_t)np, sizeof(double));
+    c->water = calloc((size_t)np, sizeof(double));
+    if (!c->q || !c->q_last || !c->eps0 || !c->eps0_last || !c->eps0_try || !c->dD || !c->alpha || !c->water)
+        return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory for %lld DOFs", (long long)ndof);
+    c->imposed = lasr_scn_num(s, "loading.imposed_eigenstrain");
+    return LASR_OK;
+}
+
+/* Facet eigenstrains from the chemistry's current ΔD; returns max |change| from eps0_last. */
+static double update_eigenstrain(coupled *c)
+{
+    const lasr_mesh *m = c->mesh;
+    double *alpha = c->buf, *M = c->buf + c->sc.n, *dD = c->buf + 2 * c->sc.n;
+    lasr_chem_observe(c->chem, alpha, M, dD);
+    for (int64_t k = 0; k < c->sc.n; k++) {
+        int64_t i = c->agg[k];
+        c->dD[i] = dD[k];
+        c->alpha[i] = alpha[k];
+        c->water[i] = M[k];
+    }
+    double delta_c = c->sc.par.delta_c, dmax = 0.0;
+    for (int64_t f = 0; f < m->n_facets; f++) {
+        int64_t i = m->facet_node[2 * f], j = m->facet_node[2 * f + 1];
+        c->eps0[f] = c->imposed + lasr_asr_facet_eigenstrain(c->dD[i], c->dD[j], delta_c, m->facet_length[f]);
+        dmax = fmax(dmax, fabs(c->eps0[f] - c->eps0_last[f]));
+    }
+    return dmax;
+}
+
+/* Equilibrium at eigenstrain c->eps0 from the last converged state, cutting the increment
+ * into 2, 4, ... sub-increments when Newton fails. */
+static int equilibrate(lasr_ctx *ctx, coupled *c, int max_sub, double t)
+{
+    const lasr_mesh *m = c->mesh;
+    int64_t ndof = lasr_mech_ndof(c->me), nf = m->n_facets;
+    for (int nsub = 1; nsub <= max_sub; nsub *= 2) {
+        memcpy(c->q, c->q_last, (size_t)ndof * sizeof(double));
+        int ok = 1;
+        for (int k = 1; k <= nsub && ok; k++) {
+            double w = (double)k / nsub;
+            for (int64_t f = 0; f < nf; f++)
+                c->eps0_try[f] = (1.0 - w) * c->eps0_last[f] + w * c->eps0[f];
+            lasr_newton_outcome out;
+            int rc = lasr_newton_solve(ctx, c->nt, c->bc, c->eps0_try, c->q, &out);
+            if (rc < 0)
+                return rc;
+            if (rc > 0 || out != LASR_NEWTON_CONVERGED) {
+                lasr_error_clear(ctx);
+                ok = 0;
+                break;
+            }
+            lasr_newton_commit(c->nt);
+            c->substeps++;
+        }
+        if (ok) {
+            memcpy(c->q_last, c->q, (size_t)ndof * sizeof(double));
+            memcpy(c->eps0_last, c->eps0, (size_t)nf * sizeof(double));
+            return LASR_OK;
+        }
+    }
+    return lasr_error(ctx, LASR_ERR_NUMERIC,
+                      "equilibrium not found at t = %.6g days even with the eigenstrain increment cut "
+                      "into %d sub-increments (coupling.max_substeps)",
+                      t, max_sub);
+}
+
+static int add_row(lasr_ctx *ctx, coupled *c, lasr_csv *csv, double t, double wall)
+{
+    double eps[3];
+    int rc = lasr_mech_specimen_strain(ctx, c->mesh, c->q, eps);
+    if (rc)
+        return rc;
+    lasr_asr_env e;
+    lasr_env_at(c->sc.env, t, &e);
+    double W = 0.0, sa = 0.0, sM = 0.0;
+    for (int64_t k = 0; k < c->sc.n; k++) {
+        double d = c->sc.D[k], w = d * d * d;
+        W += w;
+        sa += w * c->alpha[c->agg[k]];
+        sM += c->water[c->agg[k]];
+    }
+    if (c->n_rows == c->cap_rows) {
+        int cap = c->cap_rows ? 2 * c->cap_rows : 128;
+        double *r = realloc(c->rows, (size_t)cap * N_COLS * sizeof(double));
+        if (!r)
+            return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
+        c->rows = r;
+        c->cap_rows = cap;
+    }
+    double *row = c->rows + (size_t)c->n_rows * N_COLS;
+    row[C_T] = t;
+    row[C_TC] = e.T_K - 273.15;
+    row[C_RH] = e.h;
+    row[C_ALPHA] = W > 0 ? sa / W : 0.0;
+    row[C_WATER] = sM / (c->mesh->volume_specimen * 1e-9);
+    row[C_EAX] = eps[0] - c->eps_ref[0];
+    row[C_ELAT] = eps[1] - c->eps_ref[1];
+    row[C_EVOL] = eps[2] - c->eps_ref[2];
+    row[C_WALL] = wall;
+    c->n_rows++;
+    return lasr_csv_row(ctx, csv, row);
+}
+
+static void fill_summary(coupled *c, lasr_summary *sum)
+{
+    const lasr_mesh *m = c->mesh;
+    lasr_summary_int(sum, "n_particles", m->n_particles);
+    lasr_summary_int(sum, "n_aggregates", c->sc.n);
+    lasr_summary_int(sum, "n_facets", m->n_facets);
+    lasr_summary_int(sum, "n_tets", m->n_tets);
+    if (c->n_rows > 0) {
+        const double *r = c->rows + (size_t)(c->n_rows - 1) * N_COLS;
+        lasr_summary_num(sum, "final.t_days", r[C_T]);
+        lasr_summary_num(sum, "final.eps_axial", r[C_EAX]);
+        lasr_summary_num(sum, "final.eps_lateral", r[C_ELAT]);
+        lasr_summary_num(sum, "final.eps_vol", r[C_EVOL]);
+        lasr_summary_num(sum, "final.reaction_degree", r[C_ALPHA]);
+    }
+    if (c->chem) {
+        lasr_chem_stats st;
+        lasr_chem_get_stats(c->chem, &st);
+        lasr_summary_int(sum, "stats.nst", st.nst);
+        lasr_summary_int(sum, "stats.nfe", st.nfe);
+        lasr_summary_int(sum, "stats.nni", st.nni);
+        lasr_summary_int(sum, "stats.ncfn", st.ncfn);
+        lasr_summary_int(sum, "stats.netf", st.netf);
+        lasr_summary_int(sum, "stats.nsetups", st.nsetups);
+    }
+    lasr_summary_int(sum, "stats.coupling_steps", c->steps);
+    lasr_summary_int(sum, "stats.equilibria", c->substeps);
+    if (c->nt) {
+        const lasr_newton_stats *ns = lasr_newton_get_stats(c->nt);
+        lasr_summary_int(sum, "stats.newton_iterations", ns->iterations);
+        lasr_summary_int(sum, "stats.factorizations", ns->factorizations);
+        lasr_summary_int(sum, "stats.solves", ns->solves);
+        lasr_summary_str(sum, "stats.linear_solver", lasr_newton_linear_solver(c->nt));
+        lasr_summary_num(sum, "stats.max_residual", ns->max_residual);
+    }
+}
+
+static void add_mech_timings(coupled *c, lasr_timings *t)
+{
+    if (!c->nt)
+        return;
+    const lasr_newton_stats *ns = lasr_newton_get_stats(c->nt);
+    lasr_timings_add(t, "assembly", ns->t_assembly);
+    lasr_timings_add(t, "factorization", ns->t_factor);
+    lasr_timings_add(t, "solve", ns->t_solve);
+}
+
+int lasr_run_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir, lasr_summary *sum,
+                     lasr_timings *t, lasr_progress *p)
+{
+    double wall0 = lasr_wtime();
+    coupled c;
+    memset(&c, 0, sizeof c);
+    lasr_couple_output out;
+    memset(&out, 0, sizeof out);
+    lasr_csv *csv = NULL;
+    int out_open = 0;
+    int rc = lasr_scene_mesh(ctx, s, t, &c.mesh);
+    double tc = lasr_wtime();
+    if (rc == LASR_OK)
+        rc = setup_chemistry(ctx, s, t, &c);
+    double t_chem = lasr_wtime() - tc;
+    if (rc == LASR_OK)
+        rc = setup_mechanics(ctx, s, &c);
+    char path[4200];
+    snprintf(path, sizeof path, "%s/series.csv", outdir);
+    if (rc == LASR_OK)
+        rc = lasr_csv_open(ctx, path, N_COLS, cols, &csv);
+    double t_out = 0.0;
+    if (rc == LASR_OK) {
+        rc = lasr_couple_output_open(ctx, &out, outdir, c.mesh, s);
+        out_open = rc == LASR_OK;
+        t_out += lasr_wtime() - tc - t_chem;
+    }
+    /* The loaded state at t = 0: the reference of the expansion measurement. */
+    if (rc == LASR_OK) {
+        update_eigenstrain(&c);
+        rc = equilibrate(ctx, &c, (int)lasr_scn_int(s, "coupling.max_substeps"), 0.0);
+    }
+    if (rc == LASR_OK)
+        rc = lasr_mech_specimen_strain(ctx, c.mesh, c.q, c.eps_ref);
+    if (rc == LASR_OK) {
+        /* an imposed eigenstrain is part of what is measured: exclude only the load */
+        if (c.imposed != 0.0) {
+            c.eps_ref[0] -= c.imposed;
+            c.eps_ref[1] -= c.imposed;
+            c.eps_ref[2] -= 3.0 * c.imposed;
+        }
+        rc = add_row(ctx, &c, csv, 0.0, lasr_wtime() - wall0);
+    }
+    if (rc == LASR_OK) {
+        const double *sg[3] = {lasr_newton_traction(c.nt, 0), lasr_newton_traction(c.nt, 1), lasr_newton_traction(c.nt, 2)};
+        rc = lasr_couple_output_step(ctx, &out, 0.0, c.q, c.alpha, c.water, c.eps0, sg[0], sg[1], sg[2]);
+    }
+    double t_end = lasr_scn_num(s, "time.end_days"), dt_out = lasr_scn_num(s, "time.output_interval_days");
+    double tol = lasr_scn_num(s, "coupling.max_eigenstrain_increment");
+    double dt = lasr_scn_num(s, "coupling.dt_initial_days");
+    double dt_min = lasr_scn_num(s, "coupling.dt_min_days"), dt_max = lasr_scn_num(s, "coupling.dt_max_days");
+    int max_sub = (int)lasr_scn_int(s, "coupling.max_substeps");
+    int field_every = (int)lasr_scn_int(s, "output.field_every"), fields = lasr_scn_bool(s, "output.fields");
+    int64_t k_out = 1, n_out = 0;
+    double time = 0.0;
+    while (rc == LASR_OK && time < t_end) {
+        double next_out = fmin((double)k_out * dt_out, t_end);
+        double t_next = fmin(time + dt, next_out);
+        /* A step within a hair of the output time would be pointlessly small: merge it. */
+        if (next_out - t_next < 1e-9 * fmax(1.0, next_out))
+            t_next = next_out;
+        double t0 = lasr_wtime();
+        rc = lasr_chem_advance(ctx, c.chem, t_next);
+        t_chem += lasr_wtime() - t0;
+        if (rc)
+            break;
+        double dmax = update_eigenstrain(&c);
+        rc = equilibrate(ctx, &c, max_sub, t_next);
+        if (rc)
+            break;
+        c.steps++;
+        double taken = t_next - time;
+        time = t_next;
+        double grow = dmax > 0.0 ? 0.9 * tol / dmax : 2.0;
+        grow = fmin(2.0, fmax(0.5, grow));
+        /* A step cut short by an output time says nothing about the right size. */
+        if (taken >= 0.999 * dt || grow < 1.0)
+            dt = fmin(dt_max, fmax(dt_min, taken * grow));
+        if (time >= next_out) {
+            k_out++;
+            n_out++;
+            double t1 = lasr_wtime();
+            rc = add_row(ctx, &c, csv, time, lasr_wtime() - wall0);
+            if (rc == LASR_OK && fields && (n_out % field_every == 0 || time >= t_end)) {
+                const double *sg[3] = {lasr_newton_traction(c.nt, 0), lasr_newton_traction(c.nt, 1),
+                                       lasr_newton_traction(c.nt, 2)};
+                rc = lasr_couple_output_step(ctx, &out, time, c.q, c.alpha, c.water, c.eps0, sg[0], sg[1], sg[2]);
+            }
+            t_out += lasr_wtime() - t1;
+        }
+        lasr_progress_update(p, time, t_end, (long)c.steps);
+    }
+    /* Whatever happened after the files were opened, close them valid. */
+    double t1 = lasr_wtime();
+    if (out_open) {
+        int crc = lasr_couple_output_close(ctx, &out, c.n_rows, N_COLS, cols, c.rows);
+        if (rc == LASR_OK)
+            rc = crc;
+    }
+    int crc = lasr_csv_close(ctx, &csv);
+    if (rc == LASR_OK)
+        rc = crc;
+    if (out_open && lasr_scn_bool(s, "output.plot")) {
+        static const lasr_plot_series ser[3] = {
+            {"eps_axial", "axial", 100.0}, {"eps_lateral", "lateral", 100.0}, {"eps_vol", "volumetric", 100.0}};
+        int prc = lasr_plot_csv(ctx, outdir, "series", "series.csv", "t_days", "time (days)",
+                                "ASR expansion (%)", lasr_scn_name(s), 3, ser, 0, 0);
+        if (rc == LASR_OK)
+            rc = prc;
+    }
+    t_out += lasr_wtime() - t1;
+    if (c.chem)
+        lasr_timings_add(t, "chemistry", t_chem);
+    add_mech_timings(&c, t);
+    if (out_open)
+        lasr_timings_add(t, "output", t_out);
+    fill_summary(&c, sum);
+    coupled_free(&c);
+    return rc;
+}
