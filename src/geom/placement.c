@@ -133,9 +133,10 @@ static double admissible_volume(const lasr_specimen *s, double r, double clear)
 static int freegrid_init(freegrid *f, const lasr_specimen *s, const double *box, double d_s,
                          double clear, int64_t n_particles)
 {
-    /* Cells of d_s/2, coarsened if needed to at most max(32 n, 2^21) cells (memory). */
+    /* Cells of d_s/2, coarsened if needed to at most max(32 n, 2^21) cells (memory), and
+     * never more than 2^31 (gsl_rng_uniform_int draws the cell below 2^32). */
     double h = 0.5 * d_s, vbox = box[0] * box[1] * box[2];
-    double cap = fmax(32.0 * (double)n_particles, 2097152.0);
+    double cap = fmin(fmax(32.0 * (double)n_particles, 2097152.0), 2147483648.0);
     if (vbox / (h * h * h) > cap)
         h = cbrt(vbox / cap);
     int64_t cells = 1;

@@ -2,8 +2,9 @@
  *
  * usage: bench_mesh [prism a b c | cylinder D h] d0 da [seed [cement w/c air [kappa]]]
  * Prints one table row: particles, aggregates, tets, facets, seconds per stage
- * (sieve, placement, boundary, delaunay, tessellation), total, peak RSS (MiB, from
- * getrusage ru_maxrss) and the achieved aggregate fraction.  Not a test: BENCHMARKS.md
+ * (sieve, placement, boundary, delaunay, tessellation), total wall seconds, process CPU
+ * seconds (user + system, getrusage), peak RSS (MiB, ru_maxrss) and the achieved vs.
+ * target aggregate fraction.  Not a test: BENCHMARKS.md
  * records its numbers with the command that produced them.
  */
 #include "lasr/geom.h"
@@ -74,7 +75,9 @@ int main(int argc, char **argv)
     const char *stage[] = {"sieve", "placement", "boundary", "delaunay", "tessellation"};
     for (int s = 0; s < 5; s++)
         printf(" %.3f |", lasr_timings_get(&t, stage[s]));
-    printf(" %.2f | %.0f | %.4f / %.4f |\n", total, ru.ru_maxrss / 1024.0,
+    double cpu = ru.ru_utime.tv_sec + 1e-6 * ru.ru_utime.tv_usec + ru.ru_stime.tv_sec
+                 + 1e-6 * ru.ru_stime.tv_usec;
+    printf(" %.2f | %.2f | %.0f | %.4f / %.4f |\n", total, cpu, ru.ru_maxrss / 1024.0,
            va / m->volume_specimen, lasr_mix_simulated_fraction(&c.mix));
     lasr_mesh_destroy(&m);
     lasr_ctx_destroy(&ctx);
