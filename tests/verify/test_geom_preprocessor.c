@@ -113,6 +113,61 @@ static void compare_facets(const lasr_mesh *m, const char *facets, const char *v
     free(V);
 }
 
+/* Folded facets of cube20 (item 1 with folds).  The barycentric dual (all radii 0) of the
+ * same tets never folds, so the sign of its a0 against its raw ½(F−T)×(E−T) gives the
+ * combinatorial orientation σ of each facet; the real facet folded iff σ·raw·n < 0.
+ * Then exactly: Σ cells = Σ (V_i + V_j) = V_hull + 2 Σ_folded (V_i + V_j), and the count
+ * matches m->n_folded_facets. */
+static void check_folds(lasr_ctx *ctx, const lasr_mesh *m)
+{
+    lasr_mesh *b = NULL;
+    if (lasr_mesh_alloc_particles(&b, m->n_particles))
+        return;
+    memcpy(b->x, m->x, (size_t)(3 * m->n_particles) * sizeof *b->x);
+    b->n_tets = m->n_tets;
+    b->tet = malloc((size_t)(4 * m->n_tets) * sizeof *b->tet);
+    memcpy(b->tet, m->tet, (size_t)(4 * m->n_tets) * sizeof *b->tet);
+    CHECK(lasr_tessellate(ctx, b) == LASR_OK);
+    CHECK(b->n_folded_facets == 0);
+    int64_t nfold = 0;
+    double vfold = 0, vsum = 0, vhull = 0, vcells = 0;
+    for (int64_t f = 0; f < m->n_facets; f++) {
+        double raw[3], rawb[3];
+        for (int mesh = 0; mesh < 2; mesh++) {
+            const double *V = (mesh ? b : m)->facet_vertex + 9 * f;
+            double u[3] = {V[3] - V[0], V[4] - V[1], V[5] - V[2]};
+            double w[3] = {V[6] - V[0], V[7] - V[1], V[8] - V[2]};
+            double *c = mesh ? rawb : raw;
+            c[0] = 0.5 * (u[1] * w[2] - u[2] * w[1]);
+            c[1] = 0.5 * (u[2] * w[0] - u[0] * w[2]);
+            c[2] = 0.5 * (u[0] * w[1] - u[1] * w[0]);
+        }
+        const double *ab = b->facet_area_vec + 3 * f, *n = m->facet_frame + 9 * f;
+        double sigma = ab[0] * rawb[0] + ab[1] * rawb[1] + ab[2] * rawb[2];
+        double rn = raw[0] * n[0] + raw[1] * n[1] + raw[2] * n[2];
+        double vv = m->facet_vol[2 * f] + m->facet_vol[2 * f + 1];
+        vsum += vv;
+        if (sigma * rn < 0) {
+            nfold++;
+            vfold += vv;
+        }
+    }
+    for (int64_t t = 0; t < m->n_tets; t++) {
+        const int64_t *v = m->tet + 4 * t;
+        vhull += lasr_tet_volume(m->x + 3 * v[0], m->x + 3 * v[1], m->x + 3 * v[2], m->x + 3 * v[3]);
+    }
+    for (int64_t i = 0; i < m->n_particles; i++)
+        vcells += m->cell_volume[i];
+    printf("cube20: %lld folded facets, folded volume %.6g mm^3, cells %.10g, hull %.10g\n",
+           (long long)nfold, vfold, vcells, vhull);
+    CHECK(nfold == m->n_folded_facets);
+    CHECK(nfold > 0); /* the reference mesh does have folds: the identity is not vacuous */
+    /* round-off of sums over 12 000 facets of O(1) mm³: 1e-12 relative to 8000 mm³ */
+    CHECK_CLOSE(vsum, vhull + 2.0 * vfold, 1e-12, 0.0);
+    CHECK_CLOSE(vcells, vsum, 1e-12, 0.0);
+    lasr_mesh_destroy(&b);
+}
+
 static lasr_mesh *single_tet(lasr_ctx *ctx, const double x[12], const double d[4])
 {
     lasr_mesh *m = NULL;
@@ -173,7 +228,7 @@ int main(void)
                  lasr_test_source_path(
                      "tests/data/ldpm-preprocessor/cube20/LDPMgeo000-data-facetsVertices.dat"));
         compare_facets(m, path, p2, 1e-9, 1e-10, 1e-8, "cube20");
-        printf("cube20: %lld folded facets flipped\n", (long long)m->n_folded_facets);
+        check_folds(ctx, m);
     }
     lasr_mesh_destroy(&m);
 
