@@ -31,6 +31,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+int lasr_validate_mech(lasr_ctx *ctx, const lasr_scenario *s); /* keys_mech.c */
+
 typedef struct mech_scene {
     double E0, alpha, eps0, sigma, strain;
     lasr_platen_kind platen;
@@ -46,6 +48,9 @@ static int read_scene(lasr_ctx *ctx, const lasr_scenario *s, mech_scene *sc)
     if (lasr_scn_bool(s, "physics.chemistry"))
         return lasr_scn_key_error(ctx, s, "physics.chemistry",
                                   "the mechanics-only runner needs physics.chemistry: false");
+    int rc = lasr_validate_mech(ctx, s);
+    if (rc)
+        return rc;
     sc->E0 = lasr_scn_num(s, "material.E0_MPa");
     sc->alpha = lasr_scn_num(s, "material.alpha");
     sc->eps0 = lasr_scn_num(s, "loading.imposed_eigenstrain");
@@ -54,12 +59,6 @@ static int read_scene(lasr_ctx *ctx, const lasr_scenario *s, mech_scene *sc)
     const char *pl = lasr_scn_str(s, "boundary.platens");
     sc->has_platens = strcmp(pl, "none") != 0;
     sc->platen = strcmp(pl, "fixed") == 0 ? LASR_PLATEN_FIXED : LASR_PLATEN_SLIDING;
-    if (sc->strain != 0 && !sc->has_platens)
-        return lasr_scn_key_error(ctx, s, "loading.axial_strain",
-                                  "an imposed axial strain needs platens (boundary.platens: sliding or fixed)");
-    if (sc->strain != 0 && sc->sigma != 0)
-        return lasr_scn_key_error(ctx, s, "loading.axial_stress_MPa",
-                                  "give either loading.axial_strain or loading.axial_stress_MPa, not both");
     int kind = lasr_linsolve_kind_parse(lasr_scn_str(s, "solver.linear"));
     if (kind < 0)
         return lasr_scn_key_error(ctx, s, "solver.linear", "unknown solver");

@@ -1,6 +1,8 @@
 /* keys_mech.c — scenario keys of the material, the loading, the supports and the
  * mechanics solvers (Newton driver and sparse linear solver). */
+#include "lasr/scenario.h"
 #include "lasr/schema.h"
+#include <string.h>
 
 const lasr_key_def lasr_keys_mech[] = {
     {"material.E0_MPa", LASR_T_DOUBLE, "43748", 0, 1e6, LASR_KEY_MIN_EXCLUSIVE, "MPa", NULL,
@@ -29,3 +31,17 @@ const lasr_key_def lasr_keys_mech[] = {
      "sparse direct solver of the mechanics"},
     {NULL, 0, NULL, 0, 0, 0, NULL, NULL, NULL},
 };
+
+/* Cross-key checks of the mechanics keys (the table's validate hook; the mechanics runner
+ * calls it as well). */
+int lasr_validate_mech(lasr_ctx *ctx, const lasr_scenario *s)
+{
+    const double strain = lasr_scn_num(s, "loading.axial_strain");
+    if (strain != 0 && strcmp(lasr_scn_str(s, "boundary.platens"), "none") == 0)
+        return lasr_scn_key_error(ctx, s, "loading.axial_strain",
+                                  "an imposed axial strain needs platens (boundary.platens: sliding or fixed)");
+    if (strain != 0 && lasr_scn_num(s, "loading.axial_stress_MPa") != 0)
+        return lasr_scn_key_error(ctx, s, "loading.axial_stress_MPa",
+                                  "give either loading.axial_strain or loading.axial_stress_MPa, not both");
+    return LASR_OK;
+}
