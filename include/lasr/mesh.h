@@ -2,7 +2,9 @@
  *
  * Particle order: aggregates first, [0, n_aggregates), largest first; then boundary
  * nodes [n_aggregates, n_particles).  Boundary nodes carry the fictitious diameter
- * 1.1·d0 used by the tessellation (ldpm.md §2).  Units: mm, mm², mm³.
+ * 1.1·d0 used by the tessellation (ldpm.md §2).  Meshes read from pre-processor files
+ * are reordered to this rule too; source_index maps back to the file's numbering.
+ * Units: mm, mm², mm³.
  *
  * Facets: 12 per tetrahedron, facet f belongs to tet f/12, in the pre-processor's
  * order (ldpm-preprocessor/README.md): local edges 1-2,1-2,1-3,1-3,1-4,1-4,2-3,2-3,
