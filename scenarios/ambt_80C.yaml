@@ -1,0 +1,32 @@
+# Accelerated mortar bar test (ASTM C1260-like): 25 x 25 x 285 mm mortar bar in 1 N NaOH at
+# 80 degC for 14 days.  The soak solution supplies unlimited alkali: the content is set at
+# the model's saturation (kappa_a = 1).  Sand sizes 2-4 mm are simulated (finer sand is part
+# of the matrix); mortar 1 : 2.25 by mass, w/c 0.47.
+physics:
+  mechanics: elastic
+  chemistry: true
+specimen:
+  shape: prism
+  size_mm: [25, 25, 285]
+mesostructure:
+  d_min_mm: 2
+  d_max_mm: 4
+  fuller_exponent: 0.5
+  cement_kg_m3: 600
+  water_cement_ratio: 0.47
+  air_fraction: 0.03
+  seed: 1
+time:
+  end_days: 14
+  output_interval_days: 0.5
+environment:
+  temperature_C: 80
+  relative_humidity: 1
+asr:
+  alkali_kg_m3: 10
+  # The ITZ of 2-4 mm sand grains is thinner than that of coarse aggregate: the gel
+  # volume it absorbs (delta_c) is scaled down from the concrete default 0.02 mm.  This
+  # is a scene choice, not a calibration against C1260 data.
+  itz_accommodation_mm: 0.005
+coupling:
+  dt_max_days: 0.5
