@@ -91,8 +91,9 @@ int main(int argc, char **argv)
     printf("equilibrium (assembly+analyze+factor+solve+residuals) %.3f s  re-solve kept factor %.3f s "
            "(factorizations %lld, iterations %lld)\n",
            t_eq, t_re, (long long)s->factorizations, (long long)s->iterations);
-    printf("E/E0 %.4f  nu %.4f  factor nnz %.3g  peak RSS %.0f MB\n", E / E0, -eps[1] / eps[0], ls->factor_nnz,
-           ru.ru_maxrss / 1024.0);
+    printf("E/E0 %.4f  nu %.4f  factor nnz %.3g  peak RSS %.0f MB  process CPU %.2f s user + %.2f s sys\n",
+           E / E0, -eps[1] / eps[0], ls->factor_nnz, ru.ru_maxrss / 1024.0,
+           ru.ru_utime.tv_sec + 1e-6 * ru.ru_utime.tv_usec, ru.ru_stime.tv_sec + 1e-6 * ru.ru_stime.tv_usec);
 done:
     if (st)
         fprintf(stderr, "error: %s\n", ctx->message);
