@@ -24,6 +24,9 @@ int lasr_run_mechanics(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
 /* physics.mechanics = elastic with chemistry: the staggered ASR loop (src/couple/run_coupled.c). */
 int lasr_run_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir,
                      lasr_summary *sum, lasr_timings *t, lasr_progress *p);
+/* `lasr study` of a coupled scene (src/couple/study_coupled.c): study.csv + plot. */
+int lasr_study_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir,
+                       lasr_summary *sum, lasr_timings *t, lasr_progress *p);
 /* `lasr study` of a chemistry-only scene (src/couple/study_chem.c): study.csv + plot. */
 int lasr_study_chemistry(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir,
                          lasr_summary *sum, lasr_timings *t, lasr_progress *p);

@@ -29,9 +29,9 @@ static runner_fn pick_runner(lasr_ctx *ctx, const lasr_scenario *s, int study)
         }
         return study ? lasr_study_chemistry : lasr_run_chemistry;
     }
-    if (study) {
-        lasr_scn_key_error(ctx, s, "physics.mechanics",
-                           "lasr study supports chemistry-only scenes (physics.mechanics: none) so far");
+    if (study && !chem) {
+        lasr_scn_key_error(ctx, s, "physics.chemistry",
+                           "lasr study measures the error of ASR curves: it needs the chemistry");
         return NULL;
     }
     if (chem) {
@@ -40,34 +40,33 @@ static runner_fn pick_runner(lasr_ctx *ctx, const lasr_scenario *s, int study)
                                "passive restraint by a steel ring is not implemented yet (0 = none)");
             return NULL;
         }
-        return lasr_run_coupled;
+        return study ? lasr_study_coupled : lasr_run_coupled;
     }
     return lasr_run_mechanics;
 }
 
-static int run_or_study(lasr_ctx *ctx, const lasr_cli *cli, int study)
+/* Validate, run and write summary.json; returns a status, the message left in ctx
+ * (not printed); `dir` receives the output folder. */
+static int run_core(lasr_ctx *ctx, const lasr_cli *cli, int study, char *dir, size_t dir_size)
 {
     double t0 = lasr_wtime();
-    if (cli->restart) {
-        lasr_error(ctx, LASR_ERR_NOT_IMPLEMENTED, "--restart %s: checkpoint and restart are not "
-                   "implemented yet", cli->restart);
-        return lasr_cli_fail(ctx, LASR_ERR_NOT_IMPLEMENTED);
-    }
+    if (cli->restart)
+        return lasr_error(ctx, LASR_ERR_NOT_IMPLEMENTED, "--restart %s: checkpoint and restart are not "
+                          "implemented yet", cli->restart);
     lasr_scenario *s = NULL;
     int rc = lasr_scenario_load(ctx, cli->input, cli->n_set, cli->set, &s);
     if (rc != LASR_OK)
-        return lasr_cli_fail(ctx, rc);
+        return rc;
     runner_fn run = pick_runner(ctx, s, study);
-    char dir[4096];
-    if (!run || lasr_outdir_prepare(ctx, cli, lasr_scn_name(s), dir, sizeof dir) != LASR_OK) {
+    if (!run || lasr_outdir_prepare(ctx, cli, lasr_scn_name(s), dir, dir_size) != LASR_OK) {
         rc = ctx->status ? ctx->status : LASR_ERR_INPUT;
         lasr_scenario_destroy(&s);
-        return lasr_cli_fail(ctx, rc);
+        return rc;
     }
     lasr_summary *sum = NULL;
     if (lasr_summary_create(&sum) != LASR_OK) {
         lasr_scenario_destroy(&s);
-        return lasr_cli_fail(ctx, lasr_error(ctx, LASR_ERR_NOMEM, "out of memory"));
+        return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
     }
     lasr_timings t = {0};
     lasr_progress p;
@@ -91,11 +90,40 @@ static int run_or_study(lasr_ctx *ctx, const lasr_cli *cli, int study)
         rc = wrc;
     lasr_summary_destroy(&sum);
     lasr_scenario_destroy(&s);
+    return rc;
+}
+
+static int run_or_study(lasr_ctx *ctx, const lasr_cli *cli, int study)
+{
+    double t0 = lasr_wtime();
+    char dir[4096];
+    int rc = run_core(ctx, cli, study, dir, sizeof dir);
     if (rc != LASR_OK)
         return lasr_cli_fail(ctx, rc);
     if (!cli->quiet)
         printf("lasr %s: %s -> %s (%.2f s)\n", study ? "study" : "run", cli->input, dir, lasr_wtime() - t0);
     return 0;
+}
+
+int lasr_app_run_one(lasr_ctx *ctx, const char *scenario_path, int n_set, char *const *set,
+                     const char *outdir, int quiet)
+{
+    lasr_cli cli;
+    memset(&cli, 0, sizeof cli);
+    cli.command = "run";
+    cli.input = scenario_path;
+    cli.outdir = outdir;
+    cli.force = 1;
+    cli.quiet = quiet;
+    cli.progress = LASR_PROGRESS_NEVER;
+    if (n_set > LASR_MAX_SET)
+        return lasr_status_exit_code(lasr_error(ctx, LASR_ERR_INPUT, "too many overrides (%d, at most %d)",
+                                                n_set, LASR_MAX_SET));
+    cli.n_set = n_set;
+    for (int i = 0; i < n_set; i++)
+        cli.set[i] = set[i];
+    char dir[4096];
+    return lasr_status_exit_code(run_core(ctx, &cli, 0, dir, sizeof dir));
 }
 
 int lasr_cmd_run(lasr_ctx *ctx, const lasr_cli *cli) { return run_or_study(ctx, cli, 0); }

@@ -17,5 +17,7 @@ const lasr_key_def lasr_keys_couple[] = {
      "passive lateral restraint by a steel ring around a cylinder (0 = none)"},
     {"loading.ring_E_MPa", LASR_T_DOUBLE, "200000", 1, 1e7, 0, "MPa", NULL,
      "Young's modulus of the restraining ring"},
+    {"study.d_min_ladder", LASR_T_BOOL, "false", 0, 0, 0, "", NULL,
+     "lasr study of a coupled scene also varies d_min (2 and 1.5 times the scene's; new mesostructures)"},
     {NULL, 0, NULL, 0, 0, 0, NULL, NULL, NULL},
 };
