@@ -15,6 +15,7 @@ typedef struct lasr_cli {
     int n_set;
     char *set[LASR_MAX_SET];
     int force, quiet;
+    int jobs;              /* -j N (sweep), 0 if not given */
     lasr_progress_mode progress;
 } lasr_cli;
 
@@ -24,6 +25,14 @@ int lasr_cmd_mesh(lasr_ctx *ctx, const lasr_cli *cli);
 int lasr_cmd_describe(lasr_ctx *ctx, const lasr_cli *cli);
 int lasr_cmd_run(lasr_ctx *ctx, const lasr_cli *cli);
 int lasr_cmd_study(lasr_ctx *ctx, const lasr_cli *cli);
+int lasr_cmd_sweep(lasr_ctx *ctx, const lasr_cli *cli);
+
+/* `lasr run SCENARIO --set ... -o OUTDIR --force` without printing: validates, runs the
+ * scene's runner into outdir (overwriting an earlier run there), writes summary.json
+ * and returns the exit code (0, 2, 3, 4); an error's message stays in ctx->message.
+ * Used by `lasr sweep` for every variant (cmd_run.c). */
+int lasr_app_run_one(lasr_ctx *ctx, const char *scenario_path, int n_set, char *const *set,
+                     const char *outdir, int quiet);
 
 /* Print ctx->message once on stderr as "lasr: error: ..." and return the exit code of rc. */
 int lasr_cli_fail(lasr_ctx *ctx, int rc);

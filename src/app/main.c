@@ -14,6 +14,7 @@ static const char usage[] =
     "  lasr check    SCENARIO.yaml [--set KEY=VALUE]...   validate only, writes nothing\n"
     "  lasr mesh     SCENARIO.yaml -o DIR [--set ...]     mesostructure only: mesh.h5, mesh.xdmf\n"
     "  lasr study    SCENARIO.yaml -o DIR [--set ...]     error against run time (chemistry scenes)\n"
+    "  lasr sweep    SWEEP.yaml -o DIR [-j N] [--set ...]  many variants; under mpirun, ranks share them\n"
     "  lasr describe [SECTION|MODEL]                      every key: default, bounds, unit, doc\n"
     "  lasr --help | --version\n"
     "\n"
@@ -23,6 +24,7 @@ static const char usage[] =
     "  --force          overwrite a folder that holds a finished run\n"
     "  --quiet          no progress output, errors only\n"
     "  --progress MODE  progress bar: auto (on a terminal), always, never\n"
+    "  -j N             sweep: run N variants at once (local processes)\n"
     "\n"
     "exit codes: 0 success, 2 bad input or usage (nothing written), 3 the numerics could not\n"
     "continue (outputs so far stay valid), 4 input/output failure.\n";
@@ -61,6 +63,13 @@ static int parse_options(int argc, char **argv, lasr_cli *cli)
             if (cli->n_set == LASR_MAX_SET)
                 return usage_error("too many --set options (at most 256)%s", "");
             cli->set[cli->n_set++] = (char *)v;
+        } else if (strcmp(a, "-j") == 0 || (strncmp(a, "-j", 2) == 0 && a[2])) {
+            const char *v = a[2] ? a + 2 : (++i < argc ? argv[i] : NULL);
+            char *end;
+            long n = v ? strtol(v, &end, 10) : 0;
+            if (!v || *end || n < 1 || n > 1024)
+                return usage_error("-j needs a number of processes 1..1024%s", "");
+            cli->jobs = (int)n;
         } else if (strcmp(a, "--force") == 0) {
             cli->force = 1;
         } else if (strcmp(a, "--quiet") == 0 || strcmp(a, "-q") == 0) {
@@ -111,6 +120,7 @@ int main(int argc, char **argv)
     } commands[] = {
         {"run", lasr_cmd_run, 1},           {"check", lasr_cmd_check, 1},
         {"mesh", lasr_cmd_mesh, 1},         {"study", lasr_cmd_study, 1},
+        {"sweep", lasr_cmd_sweep, 1},
         {"describe", lasr_cmd_describe, 0},
     };
     lasr_cli cli;

@@ -1,0 +1,747 @@
+/* sweep_collect.c — the results of a sweep, read back from its variant folders, so that
+ * a serial run, `-j N`, MPI ranks and a resumed sweep all produce the same sweep.csv:
+ * it depends only on the folders' summary.json / series.csv / sweep_status.json, in
+ * variant order.
+ *
+ * sweep.csv columns: index, id, the swept keys (their YAML text), status (ok, failed,
+ * not_run), exit_code, final_t_days, final_reaction_degree, final_eps_axial,
+ * final_eps_lateral, final_eps_vol, final_eps_free_est (copied from summary.json "final";
+ * empty when the scene does not compute them), fit_of (the series.csv column fitted:
+ * the first present of eps_axial, eps_free_est, reaction_degree), fit_status (ok, or why
+ * not), eps_inf, tau_c, tau_l (days), fit_rel_rms (empty unless the fit is ok), message,
+ * wall_s.  wall_s is last so that runs are compared by dropping one column.
+ *
+ * Arrhenius check: when environment.temperature_C (or _K) is swept, the variants are
+ * grouped by the values of the other swept keys; within a group ln τ = ln τ0 + U/(R T)
+ * is fitted by least squares against 1/T for τ_c and τ_l, giving the apparent
+ * activation energies U = R × slope (arrhenius.csv, and their mean/min/max in
+ * summary.json).
+ */
+#include "lasr/larive.h"
+#include "lasr/plot.h"
+#include "lasr/summary.h"
+#include "lasr/sweep.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#define GAS_R 8.314462618 /* J/(mol K), CODATA 2018 */
+
+/* ---- a small JSON reader for the files lasr writes ------------------------------ */
+
+typedef struct jleaf {
+    char key[128];
+    char val[2048]; /* strings unescaped, numbers as written */
+    int is_str;
+} jleaf;
+
+typedef struct jdoc {
+    int n, cap;
+    jleaf *l;
+} jdoc;
+
+static const char *skip_ws(const char *p)
+{
+    while (*p == ' ' || *p == '\n' || *p == '\t' || *p == '\r')
+        p++;
+    return p;
+}
+
+static const char *jstring(const char *p, char *out, size_t size)
+{
+    size_t n = 0;
+    if (*p != '"')
+        return NULL;
+    for (p++; *p && *p != '"'; p++) {
+        char c = *p;
+        if (c == '\\') {
+            p++;
+            switch (*p) {
+            case 'n': c = '\n'; break;
+            case 't': c = '\t'; break;
+            case 'r': c = '\r'; break;
+            case 'b': c = '\b'; break;
+            case 'f': c = '\f'; break;
+            case 'u': /* lasr writes \u00XX for control characters only */
+                if (!p[1] || !p[2] || !p[3] || !p[4])
+                    return NULL;
+                c = (char)strtol((char[]){p[3], p[4], 0}, NULL, 16);
+                p += 4;
+                break;
+            case '\0': return NULL;
+            default: c = *p;
+            }
+        }
+        if (n + 1 < size)
+            out[n++] = c;
+    }
+    if (*p != '"')
+        return NULL;
+    out[n] = '\0';
+    return p + 1;
+}
+
+static int jpush(jdoc *d, const char *key, const char *val, size_t vlen, int is_str)
+{
+    if (d->n == d->cap) {
+        int cap = d->cap ? 2 * d->cap : 32;
+        jleaf *n = realloc(d->l, (size_t)cap * sizeof *n);
+        if (!n)
+            return -1;
+        d->l = n;
+        d->cap = cap;
+    }
+    jleaf *l = &d->l[d->n++];
+    snprintf(l->key, sizeof l->key, "%s", key);
+    if (vlen >= sizeof l->val)
+        vlen = sizeof l->val - 1;
+    memcpy(l->val, val, vlen);
+    l->val[vlen] = '\0';
+    l->is_str = is_str;
+    return 0;
+}
+
+static const char *jvalue(jdoc *d, const char *p, const char *key, int depth)
+{
+    p = skip_ws(p);
+    if (depth > 16)
+        return NULL;
+    if (*p == '{') {
+        p = skip_ws(p + 1);
+        if (*p == '}')
+            return p + 1;
+        for (;;) {
+            char name[128], full[128];
+            p = jstring(skip_ws(p), name, sizeof name);
+            if (!p)
+                return NULL;
+            p = skip_ws(p);
+            if (*p != ':')
+                return NULL;
+            if (snprintf(full, sizeof full, "%s%s%s", key, *key ? "." : "", name) >= (int)sizeof full)
+                return NULL;
+            p = jvalue(d, p + 1, full, depth + 1);
+            if (!p)
+                return NULL;
+            p = skip_ws(p);
+            if (*p == ',') {
+                p++;
+                continue;
+            }
+            return *p == '}' ? p + 1 : NULL;
+        }
+    }
+    if (*p == '[') { /* arrays are skipped: lasr's summaries hold none that the sweep reads */
+        int lvl = 0;
+        for (; *p; p++) {
+            if (*p == '"') {
+                char tmp[2048];
+                p = jstring(p, tmp, sizeof tmp);
+                if (!p)
+                    return NULL;
+                p--;
+            } else if (*p == '[')
+                lvl++;
+            else if (*p == ']' && --lvl == 0)
+                return p + 1;
+        }
+        return NULL;
+    }
+    if (*p == '"') {
+        char buf[2048];
+        const char *q = jstring(p, buf, sizeof buf);
+        if (!q || jpush(d, key, buf, strlen(buf), 1))
+            return NULL;
+        return q;
+    }
+    const char *s = p;
+    while (*p && *p != ',' && *p != '}' && *p != ']' && *p != ' ' && *p != '\n')
+        p++;
+    if (p == s || jpush(d, key, s, (size_t)(p - s), 0))
+        return NULL;
+    return p;
+}
+
+static char *slurp(const char *path, size_t max)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return NULL;
+    char *buf = malloc(max + 1);
+    size_t n = buf ? fread(buf, 1, max, f) : 0;
+    fclose(f);
+    if (!buf)
+        return NULL;
+    buf[n] = '\0';
+    return buf;
+}
+
+/* Parse a JSON file into leaves; 0 on success (d->n may be 0), -1 if absent/invalid. */
+static int jread(const char *path, jdoc *d)
+{
+    memset(d, 0, sizeof *d);
+    char *text = slurp(path, 1 << 20);
+    if (!text)
+        return -1;
+    const char *p = jvalue(d, text, "", 0);
+    free(text);
+    if (!p) {
+        free(d->l);
+        memset(d, 0, sizeof *d);
+        return -1;
+    }
+    return 0;
+}
+
+static const jleaf *jget(const jdoc *d, const char *key)
+{
+    for (int i = 0; i < d->n; i++)
+        if (strcmp(d->l[i].key, key) == 0)
+            return &d->l[i];
+    return NULL;
+}
+
+/* ---- status files ------------------------------------------------------------- */
+
+int lasr_sweep_variant_done(const char *vdir)
+{
+    char path[4300];
+    snprintf(path, sizeof path, "%s/summary.json", vdir);
+    jdoc d;
+    if (jread(path, &d) != 0)
+        return 0;
+    const jleaf *s = jget(&d, "status");
+    int ok = s && s->is_str && strcmp(s->val, "ok") == 0;
+    free(d.l);
+    return ok;
+}
+
+static void json_escape(FILE *f, const char *s)
+{
+    fputc('"', f);
+    for (; *s; s++) {
+        unsigned char c = (unsigned char)*s;
+        if (c == '"' || c == '\\')
+            fprintf(f, "\\%c", c);
+        else if (c == '\n')
+            fputs("\\n", f);
+        else if (c < 0x20)
+            fprintf(f, "\\u%04x", c);
+        else
+            fputc(c, f);
+    }
+    fputc('"', f);
+}
+
+int lasr_sweep_write_status(lasr_ctx *ctx, const char *vdir, int exit_code, const char *message,
+                            double wall_s)
+{
+    char path[4300], tmp[4320];
+    snprintf(path, sizeof path, "%s/sweep_status.json", vdir);
+    snprintf(tmp, sizeof tmp, "%s.tmp", path);
+    FILE *f = fopen(tmp, "w");
+    if (!f)
+        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot write: %s", tmp, strerror(errno));
+    fprintf(f, "{\n  \"exit_code\": %d,\n  \"message\": ", exit_code);
+    json_escape(f, message ? message : "");
+    fprintf(f, ",\n  \"wall_s\": %.6g\n}\n", wall_s);
+    if (fclose(f) != 0 || rename(tmp, path) != 0)
+        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot write (disk full?)", path);
+    return LASR_OK;
+}
+
+void lasr_sweep_clear_status(const char *vdir)
+{
+    char path[4300];
+    snprintf(path, sizeof path, "%s/sweep_status.json", vdir);
+    unlink(path);
+}
+
+/* ---- series.csv --------------------------------------------------------------- */
+
+static const char *const fit_columns[] = {"eps_axial", "eps_free_est", "reaction_degree", NULL};
+
+/* Read columns t_days and the first fit column present; n = 0 when unreadable. */
+static int read_curve(const char *path, int min_rank, const char **col, double **t, double **y, int *n)
+{
+    *t = *y = NULL;
+    *n = 0;
+    *col = NULL;
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return -1;
+    char line[8192];
+    if (!fgets(line, sizeof line, f)) {
+        fclose(f);
+        return -1;
+    }
+    line[strcspn(line, "\r\n")] = '\0';
+    int ct = -1, cy = -1, rank = 99, nc = 0;
+    for (char *tok = strtok(line, ","); tok; tok = strtok(NULL, ","), nc++) {
+        if (strcmp(tok, "t_days") == 0)
+            ct = nc;
+        for (int k = 0; fit_columns[k]; k++)
+            if (strcmp(tok, fit_columns[k]) == 0 && k >= min_rank && k < rank) {
+                rank = k;
+                cy = nc;
+            }
+    }
+    if (ct < 0 || cy < 0) {
+        fclose(f);
+        return -1;
+    }
+    *col = fit_columns[rank];
+    int cap = 256;
+    *t = malloc((size_t)cap * sizeof **t);
+    *y = malloc((size_t)cap * sizeof **y);
+    while (*t && *y && fgets(line, sizeof line, f)) {
+        double vt = NAN, vy = NAN;
+        char *p = line;
+        for (int c = 0; c < nc && p; c++) {
+            char *end;
+            double v = strtod(p, &end);
+            if (end == p)
+                v = NAN;
+            if (c == ct)
+                vt = v;
+            if (c == cy)
+                vy = v;
+            p = strchr(end, ',');
+            if (p)
+                p++;
+        }
+        if (!isfinite(vt) || !isfinite(vy))
+            continue;
+        if (*n == cap) {
+            cap *= 2;
+            double *a = realloc(*t, (size_t)cap * sizeof *a), *b = a ? realloc(*y, (size_t)cap * sizeof *b) : NULL;
+            if (!a || !b) {
+                if (a)
+                    *t = a;
+                break;
+            }
+            *t = a;
+            *y = b;
+        }
+        (*t)[*n] = vt;
+        (*y)[*n] = vy;
+        (*n)++;
+    }
+    fclose(f);
+    return 0;
+}
+
+/* ---- rows --------------------------------------------------------------------- */
+
+static const char *const final_keys[] = {"t_days", "reaction_degree", "eps_axial", "eps_lateral",
+                                         "eps_vol", "eps_free_est", NULL};
+#define N_FINAL 6
+
+typedef struct row {
+    char status[16];
+    int exit_code, have_exit;
+    char final[N_FINAL][64];
+    const char *fit_of;
+    int fit_status;
+    lasr_larive_fit fit;
+    char message[2048];
+    double wall_s;
+} row;
+
+static void csv_field(FILE *f, const char *s)
+{
+    if (strpbrk(s, ",\"\n")) {
+        fputc('"', f);
+        for (; *s; s++) {
+            if (*s == '"')
+                fputc('"', f);
+            fputc(*s == '\n' ? ' ' : *s, f);
+        }
+        fputc('"', f);
+    } else {
+        fputs(s, f);
+    }
+}
+
+static void read_row(const char *dir, const lasr_sweep_variant *v, row *r)
+{
+    memset(r, 0, sizeof *r);
+    r->fit_status = -1;
+    r->wall_s = NAN;
+    char path[4400];
+    jdoc sum, st;
+    snprintf(path, sizeof path, "%s/%s/summary.json", dir, v->id);
+    int have_sum = jread(path, &sum) == 0;
+    snprintf(path, sizeof path, "%s/%s/sweep_status.json", dir, v->id);
+    int have_st = jread(path, &st) == 0;
+    const jleaf *l;
+    if (have_st && (l = jget(&st, "exit_code"))) {
+        r->exit_code = atoi(l->val);
+        r->have_exit = 1;
+    }
+    if (have_st && (l = jget(&st, "wall_s")))
+        r->wall_s = strtod(l->val, NULL);
+    if (have_sum && (l = jget(&sum, "status")) && l->is_str)
+        snprintf(r->status, sizeof r->status, "%s", strcmp(l->val, "ok") == 0 ? "ok" : "failed");
+    else if (r->have_exit)
+        snprintf(r->status, sizeof r->status, "%s", r->exit_code == 0 ? "ok" : "failed");
+    else
+        snprintf(r->status, sizeof r->status, "not_run");
+    if (!r->have_exit && strcmp(r->status, "ok") == 0) {
+        r->exit_code = 0; /* finished before the status record was kept */
+        r->have_exit = 1;
+    }
+    if (have_sum && (l = jget(&sum, "message")) && l->val[0])
+        snprintf(r->message, sizeof r->message, "%s", l->val);
+    else if (have_st && (l = jget(&st, "message")))
+        snprintf(r->message, sizeof r->message, "%s", l->val);
+    if (!isfinite(r->wall_s) && have_sum && (l = jget(&sum, "wall_s")))
+        r->wall_s = strtod(l->val, NULL);
+    for (int k = 0; have_sum && final_keys[k]; k++) {
+        char key[64];
+        snprintf(key, sizeof key, "final.%s", final_keys[k]);
+        if ((l = jget(&sum, key)) && !l->is_str && strcmp(l->val, "null") != 0)
+            if (snprintf(r->final[k], sizeof r->final[k], "%s", l->val) >= (int)sizeof r->final[k])
+                r->final[k][0] = '\0'; /* not a number lasr writes */
+    }
+    if (have_sum)
+        free(sum.l);
+    if (have_st)
+        free(st.l);
+    if (strcmp(r->status, "ok") != 0)
+        return;
+    /* The first column of fit_columns that the series holds and that rises (a curve
+     * below the threshold of expansion falls back on the reaction degree). */
+    snprintf(path, sizeof path, "%s/%s/series.csv", dir, v->id);
+    for (int rank = 0; fit_columns[rank]; rank++) {
+        double *t, *y;
+        int n;
+        const char *col;
+        if (read_curve(path, rank, &col, &t, &y, &n) != 0)
+            break;
+        int st = lasr_larive_fit_curve(n, t, y, &r->fit);
+        free(t);
+        free(y);
+        if (r->fit_status < 0 || st == LASR_LARIVE_OK) {
+            r->fit_status = st;
+            r->fit_of = col;
+        }
+        if (st == LASR_LARIVE_OK)
+            break;
+        while (fit_columns[rank + 1] && strcmp(fit_columns[rank], col) != 0)
+            rank++;
+    }
+}
+
+static void write_row(FILE *f, const lasr_sweep *sw, const lasr_sweep_variant *v, const row *r)
+{
+    fprintf(f, "%d,%s", v->index, v->id);
+    for (int k = 0; k < sw->n_keys; k++) {
+        fputc(',', f);
+        csv_field(f, v->values[k]);
+    }
+    fprintf(f, ",%s,", r->status);
+    if (r->have_exit)
+        fprintf(f, "%d", r->exit_code);
+    for (int k = 0; k < N_FINAL; k++)
+        fprintf(f, ",%s", r->final[k]);
+    fprintf(f, ",%s,", r->fit_of ? r->fit_of : "");
+    if (r->fit_status >= 0)
+        csv_field(f, lasr_larive_status_name(r->fit_status));
+    if (r->fit_status == LASR_LARIVE_OK)
+        fprintf(f, ",%.6g,%.6g,%.6g,%.3g", r->fit.p.eps_inf, r->fit.p.tau_c, r->fit.p.tau_l, r->fit.rel_rms);
+    else
+        fputs(",,,,", f);
+    fputc(',', f);
+    csv_field(f, r->message);
+    if (isfinite(r->wall_s))
+        fprintf(f, ",%.3f\n", r->wall_s);
+    else
+        fputs(",\n", f);
+}
+
+/* ---- Arrhenius ---------------------------------------------------------------- */
+
+typedef struct line_fit {
+    int n;
+    double slope, r2;
+} line_fit;
+
+static line_fit fit_line(int n, const double *x, const double *y)
+{
+    line_fit L = {n, NAN, NAN};
+    if (n < 2)
+        return L;
+    double mx = 0, my = 0;
+    for (int i = 0; i < n; i++) {
+        mx += x[i];
+        my += y[i];
+    }
+    mx /= n;
+    my /= n;
+    double sxx = 0, sxy = 0, syy = 0;
+    for (int i = 0; i < n; i++) {
+        sxx += (x[i] - mx) * (x[i] - mx);
+        sxy += (x[i] - mx) * (y[i] - my);
+        syy += (y[i] - my) * (y[i] - my);
+    }
+    if (!(sxx > 0))
+        return L;
+    L.slope = sxy / sxx;
+    L.r2 = syy > 0 ? sxy * sxy / (sxx * syy) : 1.0;
+    return L;
+}
+
+static int arrhenius(lasr_ctx *ctx, const lasr_sweep *sw, const char *dir, const row *rows,
+                     lasr_summary *sum)
+{
+    int kt = -1, kelvin = 0;
+    for (int k = 0; k < sw->n_keys; k++)
+        if (strcmp(sw->keys[k], "environment.temperature_C") == 0 ||
+            strcmp(sw->keys[k], "environment.temperature_K") == 0) {
+            kt = k;
+            kelvin = sw->keys[k][strlen(sw->keys[k]) - 1] == 'K';
+        }
+    if (kt < 0)
+        return LASR_OK;
+    int nv = sw->n_variants;
+    int *group = malloc((size_t)nv * sizeof *group), *members = malloc((size_t)nv * sizeof *members);
+    double *x = malloc((size_t)nv * sizeof *x), *yc = malloc((size_t)nv * sizeof *yc),
+           *yl = malloc((size_t)nv * sizeof *yl);
+    if (!group || !members || !x || !yc || !yl) {
+        free(group), free(members), free(x), free(yc), free(yl);
+        return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
+    }
+    /* Group = first variant with the same values of every other swept key. */
+    for (int i = 0; i < nv; i++) {
+        group[i] = i;
+        for (int j = 0; j < i; j++) {
+            int same = 1;
+            for (int k = 0; same && k < sw->n_keys; k++)
+                if (k != kt && strcmp(sw->v[i].values[k], sw->v[j].values[k]) != 0)
+                    same = 0;
+            if (same) {
+                group[i] = group[j];
+                break;
+            }
+        }
+    }
+    char path[4200];
+    snprintf(path, sizeof path, "%s/arrhenius.csv", dir);
+    FILE *f = fopen(path, "w");
+    if (!f) {
+        free(group), free(members), free(x), free(yc), free(yl);
+        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot write: %s", path, strerror(errno));
+    }
+    fprintf(f, "group,n,Ea_tau_c_kJ_mol,r2_tau_c,Ea_tau_l_kJ_mol,r2_tau_l\n");
+    int n_groups = 0;
+    double sc = 0, sl = 0, minc = INFINITY, maxc = -INFINITY, minl = INFINITY, maxl = -INFINITY;
+    for (int g = 0; g < nv; g++) {
+        if (group[g] != g)
+            continue;
+        int n = 0;
+        for (int i = g; i < nv; i++) {
+            if (group[i] != g || rows[i].fit_status != LASR_LARIVE_OK)
+                continue;
+            char *end;
+            double T = strtod(sw->v[i].values[kt], &end);
+            if (end == sw->v[i].values[kt] || *end)
+                continue; /* a temperature history, not a constant: no single 1/T */
+            x[n] = 1.0 / (kelvin ? T : T + 273.15);
+            yc[n] = log(rows[i].fit.p.tau_c);
+            yl[n] = log(rows[i].fit.p.tau_l);
+            members[n++] = i;
+        }
+        line_fit c = fit_line(n, x, yc), l = fit_line(n, x, yl);
+        if (!isfinite(c.slope) || !isfinite(l.slope))
+            continue;
+        double Ec = GAS_R * c.slope * 1e-3, El = GAS_R * l.slope * 1e-3;
+        fprintf(f, "%s,%d,%.5g,%.5f,%.5g,%.5f\n", sw->v[g].id, n, Ec, c.r2, El, l.r2);
+        n_groups++;
+        sc += Ec;
+        sl += El;
+        minc = fmin(minc, Ec), maxc = fmax(maxc, Ec), minl = fmin(minl, El), maxl = fmax(maxl, El);
+    }
+    int bad = fclose(f) != 0;
+    free(group), free(members), free(x), free(yc), free(yl);
+    if (bad)
+        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot write (disk full?)", path);
+    lasr_summary_str(sum, "arrhenius.temperature_key", sw->keys[kt]);
+    lasr_summary_int(sum, "arrhenius.n_groups", n_groups);
+    if (n_groups > 0) {
+        lasr_summary_num(sum, "arrhenius.Ea_tau_c_kJ_mol.mean", sc / n_groups);
+        lasr_summary_num(sum, "arrhenius.Ea_tau_c_kJ_mol.min", minc);
+        lasr_summary_num(sum, "arrhenius.Ea_tau_c_kJ_mol.max", maxc);
+        lasr_summary_num(sum, "arrhenius.Ea_tau_l_kJ_mol.mean", sl / n_groups);
+        lasr_summary_num(sum, "arrhenius.Ea_tau_l_kJ_mol.min", minl);
+        lasr_summary_num(sum, "arrhenius.Ea_tau_l_kJ_mol.max", maxl);
+    }
+    return LASR_OK;
+}
+
+/* ---- plot --------------------------------------------------------------------- */
+
+static int numeric(const char *s)
+{
+    char *end;
+    if (!*s)
+        return 0;
+    strtod(s, &end);
+    return *end == '\0';
+}
+
+static int write_plot(lasr_ctx *ctx, const lasr_sweep *sw, const char *dir, const row *rows, int plot)
+{
+    /* x axis: the first swept key with numeric values everywhere. */
+    int kx = -1, kt = -1;
+    for (int k = 0; k < sw->n_keys && kx < 0; k++) {
+        int all = 1;
+        for (int i = 0; all && i < sw->n_variants; i++)
+            all = numeric(sw->v[i].values[k]);
+        if (all)
+            kx = k;
+    }
+    for (int k = 0; k < sw->n_keys; k++)
+        if (strcmp(sw->keys[k], "environment.temperature_C") == 0 && kx == k)
+            kt = k;
+    const char *fit_of = NULL;
+    for (int i = 0; i < sw->n_variants && !fit_of; i++)
+        if (rows[i].fit_status == LASR_LARIVE_OK)
+            fit_of = rows[i].fit_of;
+    char path[4200];
+    snprintf(path, sizeof path, "%s/sweep.gp", dir);
+    FILE *f = fopen(path, "w");
+    if (!f)
+        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot write: %s", path, strerror(errno));
+    fprintf(f, "# sweep.gp — drawn by lasr sweep; run `gnuplot sweep.gp` in this folder to redraw sweep.png\n");
+    fprintf(f, "set terminal pngcairo size 1400,1000 noenhanced\nset output 'sweep.png'\n");
+    fprintf(f, "set datafile separator ','\nset grid\nset multiplot layout 2,2 title '%s: %d variants'\n",
+            sw->name, sw->n_variants);
+    /* 1: curves (at most 40, evenly spread over the sweep, to keep the plot legible). */
+    const int max_curves = 40;
+    int step = sw->n_variants > max_curves ? (sw->n_variants + max_curves - 1) / max_curves : 1;
+    fprintf(f, "set title 'fitted curves (%s%s)'\nset xlabel 't (days)'\nset ylabel '%s'\nunset key\n",
+            fit_of ? fit_of : "none", step > 1 ? ", every few variants" : "", fit_of ? fit_of : "");
+    int first = 1;
+    if (fit_of) {
+        for (int i = 0; i < sw->n_variants; i += step) {
+            if (rows[i].fit_status != LASR_LARIVE_OK || rows[i].fit_of != fit_of)
+                continue;
+            fprintf(f, "%s'%s/series.csv' using (column('t_days')):(column('%s')) every ::1 with lines",
+                    first ? "plot " : ", \\\n     ", sw->v[i].id, fit_of);
+            first = 0;
+        }
+    }
+    if (first) { /* gnuplot stops at a plot without points: draw the panels empty */
+        fprintf(f, "set label 1 'no curve could be fitted' at graph 0.3,0.5\n");
+        for (int k = 0; k < 3; k++)
+            fprintf(f, "plot [0:1][0:1] -1 notitle\n");
+        fprintf(f, "unset multiplot\n");
+        goto done;
+    }
+    fprintf(f, "\n");
+    const char *xl = kx >= 0 ? sw->keys[kx] : "index";
+    char xcol[600];
+    snprintf(xcol, sizeof xcol, "column('%s')", kx >= 0 ? sw->keys[kx] : "index");
+    fprintf(f, "set key autotitle columnhead top left\nset xlabel '%s'\n", xl);
+    fprintf(f, "set title 'asymptotic expansion'\nset ylabel 'eps_inf (of %s)'\n", fit_of ? fit_of : "-");
+    fprintf(f, "plot 'sweep.csv' using (%s):(column('eps_inf')) with points pt 7 title 'eps_inf'\n", xcol);
+    fprintf(f, "set title 'characteristic and latency times'\nset ylabel 'days'\nset logscale y\n");
+    fprintf(f, "plot 'sweep.csv' using (%s):(column('tau_c')) with points pt 7 title 'tau_c', \\\n"
+               "     'sweep.csv' using (%s):(column('tau_l')) with points pt 5 title 'tau_l'\n", xcol, xcol);
+    if (kt >= 0) {
+        fprintf(f, "set title 'Arrhenius: ln tau against 1000/T'\nset xlabel '1000/T (1/K)'\nset ylabel 'days'\n");
+        fprintf(f, "plot 'sweep.csv' using (1000/(column('%s')+273.15)):(column('tau_c')) with points pt 7 title 'tau_c', \\\n"
+                   "     'sweep.csv' using (1000/(column('%s')+273.15)):(column('tau_l')) with points pt 5 title 'tau_l'\n",
+                sw->keys[kt], sw->keys[kt]);
+    } else {
+        fprintf(f, "unset logscale y\nset title 'final values'\nset ylabel ''\n");
+        fprintf(f, "plot 'sweep.csv' using (%s):(column('final_reaction_degree')) with points pt 7 title 'reaction degree', \\\n"
+                   "     'sweep.csv' using (%s):(column('final_eps_axial')*100) with points pt 5 title 'eps_axial (%%)'\n",
+                xcol, xcol);
+    }
+    fprintf(f, "unset multiplot\n");
+done:
+    if (fclose(f) != 0)
+        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot write (disk full?)", path);
+    if (!plot || !lasr_plot_have_gnuplot())
+        return LASR_OK;
+    fflush(stdout);
+    fflush(stderr);
+    char cmd[4400];
+    snprintf(cmd, sizeof cmd, "cd '%s' && gnuplot sweep.gp >/dev/null 2>&1", dir);
+    if (strchr(dir, '\'') || system(cmd) != 0)
+        lasr_log(ctx, LASR_LOG_INFO, "gnuplot could not draw %s/sweep.png (the script sweep.gp is kept)", dir);
+    return LASR_OK;
+}
+
+/* ---- collect ------------------------------------------------------------------ */
+
+int lasr_sweep_collect(lasr_ctx *ctx, const lasr_sweep *sw, const char *dir, double wall_s,
+                       int n_run, int n_skipped, int plot, lasr_sweep_totals *tot)
+{
+    memset(tot, 0, sizeof *tot);
+    row *rows = calloc((size_t)sw->n_variants + 1, sizeof *rows);
+    if (!rows)
+        return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory for %d rows", sw->n_variants);
+    char path[4200], tmp[4220];
+    snprintf(path, sizeof path, "%s/sweep.csv", dir);
+    snprintf(tmp, sizeof tmp, "%s.tmp", path);
+    FILE *f = fopen(tmp, "w");
+    if (!f) {
+        free(rows);
+        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot write: %s", tmp, strerror(errno));
+    }
+    fprintf(f, "index,id");
+    for (int k = 0; k < sw->n_keys; k++) {
+        fputc(',', f);
+        csv_field(f, sw->keys[k]);
+    }
+    fprintf(f, ",status,exit_code");
+    for (int k = 0; final_keys[k]; k++)
+        fprintf(f, ",final_%s", final_keys[k]);
+    fprintf(f, ",fit_of,fit_status,eps_inf,tau_c,tau_l,fit_rel_rms,message,wall_s\n");
+    for (int i = 0; i < sw->n_variants; i++) {
+        read_row(dir, &sw->v[i], &rows[i]);
+        write_row(f, sw, &sw->v[i], &rows[i]);
+        if (strcmp(rows[i].status, "ok") == 0)
+            tot->n_ok++;
+        else if (strcmp(rows[i].status, "failed") == 0)
+            tot->n_failed++;
+        else
+            tot->n_not_run++;
+    }
+    int rc = LASR_OK;
+    if (fclose(f) != 0 || rename(tmp, path) != 0)
+        rc = lasr_error(ctx, LASR_ERR_IO, "%s: cannot write (disk full?)", path);
+    lasr_summary *sum = NULL;
+    if (rc == LASR_OK && lasr_summary_create(&sum) != LASR_OK)
+        rc = lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
+    if (rc == LASR_OK) {
+        lasr_summary_str(sum, "status", tot->n_failed || tot->n_not_run ? "failed" : "ok");
+        lasr_summary_str(sum, "message", tot->n_failed || tot->n_not_run ? "some variants failed (see sweep.csv)" : "");
+        lasr_summary_str(sum, "lasr_version", LASR_VERSION);
+        lasr_summary_str(sum, "sweep", sw->name);
+        lasr_summary_str(sum, "base", sw->base);
+        lasr_summary_int(sum, "n_variants", sw->n_variants);
+        lasr_summary_int(sum, "n_ok", tot->n_ok);
+        lasr_summary_int(sum, "n_failed", tot->n_failed);
+        lasr_summary_int(sum, "n_not_run", tot->n_not_run);
+        lasr_summary_int(sum, "n_run", n_run);
+        lasr_summary_int(sum, "n_skipped", n_skipped);
+        rc = arrhenius(ctx, sw, dir, rows, sum);
+        lasr_summary_num(sum, "wall_s", wall_s);
+        snprintf(path, sizeof path, "%s/summary.json", dir);
+        if (rc == LASR_OK)
+            rc = lasr_summary_write(ctx, sum, path);
+        lasr_summary_destroy(&sum);
+    }
+    if (rc == LASR_OK)
+        rc = write_plot(ctx, sw, dir, rows, plot);
+    free(rows);
+    return rc;
+}
