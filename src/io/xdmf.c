@@ -79,16 +79,40 @@ static void grids(FILE *f, int indent, const char *h5, const lasr_mesh *m, int n
     }
 }
 
+/* Open "<path>.tmp" and write the XML header and <Domain>; NULL with ctx set on error. */
+static FILE *begin(lasr_ctx *ctx, const char *xdmf_path, char *tmp, size_t size)
+{
+    snprintf(tmp, size, "%s.tmp", xdmf_path);
+    FILE *f = fopen(tmp, "w");
+    if (!f) {
+        lasr_error(ctx, LASR_ERR_IO, "%s: cannot write: %m", tmp);
+        return NULL;
+    }
+    fprintf(f, "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n  <Domain>\n");
+    return f;
+}
+
+/* Close </Domain>, the file, and rename it into place. */
+static int finish(lasr_ctx *ctx, FILE *f, const char *tmp, const char *xdmf_path)
+{
+    fprintf(f, "  </Domain>\n</Xdmf>\n");
+    int bad = ferror(f);
+    bad |= fclose(f) != 0;
+    if (bad || rename(tmp, xdmf_path) != 0) {
+        unlink(tmp);
+        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot write (disk full?)", xdmf_path);
+    }
+    return LASR_OK;
+}
+
 int lasr_xdmf_write(lasr_ctx *ctx, const char *xdmf_path, const char *h5_file_name, const lasr_mesh *m,
                     int n_static, const lasr_xdmf_field *stat, int n_steps, const double *t_days,
                     int n_fields, const lasr_xdmf_field *fields)
 {
     char tmp[4200];
-    snprintf(tmp, sizeof tmp, "%s.tmp", xdmf_path);
-    FILE *f = fopen(tmp, "w");
+    FILE *f = begin(ctx, xdmf_path, tmp, sizeof tmp);
     if (!f)
-        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot write: %m", tmp);
-    fprintf(f, "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n  <Domain>\n");
+        return ctx->status;
     if (n_steps <= 0) {
         fprintf(f, "    <Grid Name=\"mesh\" GridType=\"Collection\" CollectionType=\"Spatial\">\n");
         grids(f, 6, h5_file_name, m, n_static, stat, -1, 0, NULL, 3, -1.0);
@@ -103,14 +127,7 @@ int lasr_xdmf_write(lasr_ctx *ctx, const char *xdmf_path, const char *h5_file_na
         }
         fprintf(f, "    </Grid>\n");
     }
-    fprintf(f, "  </Domain>\n</Xdmf>\n");
-    int bad = ferror(f);
-    bad |= fclose(f) != 0;
-    if (bad || rename(tmp, xdmf_path) != 0) {
-        unlink(tmp);
-        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot write (disk full?)", xdmf_path);
-    }
-    return LASR_OK;
+    return finish(ctx, f, tmp, xdmf_path);
 }
 
 int lasr_xdmf_write_series(lasr_ctx *ctx, const char *xdmf_path, const char *h5_file_name,
@@ -119,21 +136,13 @@ int lasr_xdmf_write_series(lasr_ctx *ctx, const char *xdmf_path, const char *h5_
                            int n_fields, const lasr_xdmf_field *fields)
 {
     char tmp[4200];
-    snprintf(tmp, sizeof tmp, "%s.tmp", xdmf_path);
-    FILE *f = fopen(tmp, "w");
+    FILE *f = begin(ctx, xdmf_path, tmp, sizeof tmp);
     if (!f)
-        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot write: %m", tmp);
-    fprintf(f, "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n  <Domain>\n");
+        return ctx->status;
     fprintf(f, "    <Grid Name=\"%s\" GridType=\"Collection\" CollectionType=\"Temporal\">\n",
             on_facets ? "facets" : "particles");
     for (int s = 0; s < n_steps; s++)
         grids(f, 6, h5_file_name, m, n_static, stat, s, n_fields, fields, on_facets ? 2 : 1, t_days[s]);
-    fprintf(f, "    </Grid>\n  </Domain>\n</Xdmf>\n");
-    int bad = ferror(f);
-    bad |= fclose(f) != 0;
-    if (bad || rename(tmp, xdmf_path) != 0) {
-        unlink(tmp);
-        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot write (disk full?)", xdmf_path);
-    }
-    return LASR_OK;
+    fprintf(f, "    </Grid>\n");
+    return finish(ctx, f, tmp, xdmf_path);
 }
