@@ -10,8 +10,9 @@
  *   3. quasi-static equilibrium from the last converged state (Newton over the facet law;
  *      a failure is retried with the eigenstrain increment cut into sub-increments);
  *   4. at output times: a series row and the fields.
- * Step size: Δt_{n+1} = Δt_n · clamp(0.9 tol/max_f |Δε_N⁰|, 1/2, 2), within
- * [dt_min, dt_max], and shortened to land exactly on output times.  CVODE cannot step
+ * Step size: Δt_{n+1} = Δt_n · clamp(0.9 tol/max_f |Δε_N⁰|, 1/2, 2), divided further by
+ * the number of sub-increments the equilibrium needed, within [dt_min, dt_max], and
+ * shortened to land exactly on output times.  CVODE cannot step
  * back, so the step is never rejected for its eigenstrain increment; the controller acts
  * on the next step, and the mechanics sub-increments absorb a hard step.
  * Expansion is measured as in the laboratory (lasr_mech_specimen_strain: relative
@@ -188,8 +189,9 @@ static double update_eigenstrain(coupled *c)
 }
 
 /* Equilibrium at eigenstrain c->eps0 from the last converged state, cutting the increment
- * into 2, 4, ... sub-increments when Newton fails. */
-static int equilibrate(lasr_ctx *ctx, coupled *c, int max_sub, double t)
+ * into 2, 4, ... sub-increments when Newton fails; *used (may be NULL) returns how many
+ * sub-increments it took. */
+static int equilibrate(lasr_ctx *ctx, coupled *c, int max_sub, double t, int *used)
 {
     const lasr_mesh *m = c->mesh;
     int64_t ndof = lasr_mech_ndof(c->me), nf = m->n_facets;
@@ -213,6 +215,8 @@ static int equilibrate(lasr_ctx *ctx, coupled *c, int max_sub, double t)
             c->substeps++;
         }
         if (ok) {
+            if (used)
+                *used = nsub;
             memcpy(c->q_last, c->q, (size_t)ndof * sizeof(double));
             memcpy(c->eps0_last, c->eps0, (size_t)nf * sizeof(double));
             return LASR_OK;
@@ -338,7 +342,7 @@ int lasr_run_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir, 
     /* The loaded state at t = 0: the reference of the expansion measurement. */
     if (rc == LASR_OK) {
         update_eigenstrain(&c);
-        rc = equilibrate(ctx, &c, (int)lasr_scn_int(s, "coupling.max_substeps"), 0.0);
+        rc = equilibrate(ctx, &c, (int)lasr_scn_int(s, "coupling.max_substeps"), 0.0, NULL);
     }
     if (rc == LASR_OK)
         rc = lasr_mech_specimen_strain(ctx, c.mesh, c.q, c.eps_ref);
@@ -375,7 +379,8 @@ int lasr_run_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir, 
         if (rc)
             break;
         double dmax = update_eigenstrain(&c);
-        rc = equilibrate(ctx, &c, max_sub, t_next);
+        int used = 1;
+        rc = equilibrate(ctx, &c, max_sub, t_next, &used);
         if (rc)
             break;
         c.steps++;
@@ -383,6 +388,9 @@ int lasr_run_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir, 
         time = t_next;
         double grow = dmax > 0.0 ? 0.9 * tol / dmax : 2.0;
         grow = fmin(2.0, fmax(0.5, grow));
+        /* A step that needed sub-increments was too hard: the next one is shorter. */
+        if (used > 1)
+            grow = fmin(grow, 1.0 / used);
         /* A step cut short by an output time says nothing about the right size. */
         if (taken >= 0.999 * dt || grow < 1.0)
             dt = fmin(dt_max, fmax(dt_min, taken * grow));
