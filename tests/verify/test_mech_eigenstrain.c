@@ -5,7 +5,8 @@
  * Why exact: u = e x gives [u] = e ℓ n on every facet, so ε_N = e, ε_M = ε_L = 0 and every
  * traction vanishes (ldpm.md §7).  The anchor (all 6 DOFs of one particle fixed) is
  * statically determinate, so nothing restrains the expansion.  Meshes: a jittered Kuhn
- * lattice, the pre-processor cube, and a generated prism; solvers KLU and CHOLMOD. */
+ * lattice, the pre-processor cube, a generated prism and a generated cylinder; solvers KLU
+ * and CHOLMOD. */
 #include "facet_elastic.h"
 #include "lasr/geom.h"
 #include "lasr/mech.h"
@@ -44,6 +45,7 @@ static void run(lasr_ctx *ctx, const lasr_mesh *m, const char *what, lasr_linsol
     double L = 0, du = 0, th = 0, sig = 0;
     for (int k = 0; k < 3; k++)
         L = fmax(L, m->specimen.size[k]);
+    L = fmax(L, fmax(m->specimen.diameter, m->specimen.height));
     for (int64_t p = 0; p < m->n_particles; p++)
         for (int k = 0; k < 3; k++) {
             du = fmax(du, fabs(q[6 * p + k] - e * (m->x[3 * p + k] - m->x[3 * a + k])));
@@ -79,8 +81,9 @@ int main(void)
 {
     lasr_ctx *ctx = NULL;
     lasr_ctx_create(&ctx);
-    lasr_mesh *meshes[3] = {NULL, NULL, NULL};
-    const char *names[3] = {"Kuhn lattice", "pre-processor cube20", "generated prism 100x100x150"};
+    lasr_mesh *meshes[4] = {NULL, NULL, NULL, NULL};
+    const char *names[4] = {"Kuhn lattice", "pre-processor cube20", "generated prism 100x100x150",
+                            "generated cylinder D100x150"};
     meshes[0] = mm_lattice(4, 3, 5, 10.0, 0.2, 23);
     if (lasr_mesh_read_preprocessor(ctx, lasr_test_source_path("tests/data/ldpm-preprocessor/cube20/LDPMgeo000"),
                                     3.0, &meshes[1]))
@@ -93,7 +96,11 @@ int main(void)
         .max_attempts_per_particle = 100000};
     if (lasr_mesh_generate(ctx, &cfg, NULL, &meshes[2]))
         fprintf(stderr, "%s\n", ctx->message);
-    for (int k = 0; k < 3; k++) {
+    /* cylinder: the lateral strain is the mean radial displacement over the radius */
+    cfg.specimen = (lasr_specimen){.shape = LASR_SHAPE_CYLINDER, .diameter = 100, .height = 150};
+    if (lasr_mesh_generate(ctx, &cfg, NULL, &meshes[3]))
+        fprintf(stderr, "%s\n", ctx->message);
+    for (int k = 0; k < 4; k++) {
         CHECK(meshes[k] != NULL);
         if (!meshes[k])
             continue;

@@ -4,6 +4,7 @@
  *    result.xdmf exist and name the per-step fields;
  *  - elastic_cube with solver.linear klu and cholmod: the same E and ν from both backends,
  *    E below the isotropic affine value and above 0.56 E0 (bands: test_mech_moduli.c);
+ *  - glued (fixed) platens give a stiffer apparent modulus, reported as E_apparent_MPa;
  *  - an imposed strain without platens is an input error (exit code 2). */
 #include "testlib.h"
 #include <stdio.h>
@@ -107,6 +108,18 @@ int main(void)
     CHECK_CLOSE(nu[1], nu[0], 1e-8, 0);
     CHECK(E[0] < E0 * (2 + 3 * alpha) / (4 + alpha) && E[0] > 0.56 * E0);
     CHECK(nu[0] > 0.15 && nu[0] < 0.21);
+
+    /* glued platens restrain the lateral expansion at the ends: stiffer apparent modulus */
+    snprintf(args, sizeof args, "'%s/scenarios/elastic_cube.yaml' -o '%s/cube_fixed' --set boundary.platens=fixed",
+             src ? src : ".", tmp);
+    CHECK(run(args) == 0);
+    snprintf(path, sizeof path, "%s/cube_fixed/summary.json", tmp);
+    js = slurp(path);
+    double Ea = json_num(js, "E_apparent_MPa");
+    printf("elastic_cube, fixed platens: E_apparent = %.1f MPa\n", Ea);
+    CHECK(Ea > E[0]);
+    CHECK(js && !strstr(js, "\"E_MPa\"")); /* not reported as the uniaxial modulus */
+    free(js);
 
     snprintf(args, sizeof args, "'%s/scenarios/elastic_cube.yaml' -o '%s/bad' --set boundary.platens=none",
              src ? src : ".", tmp);
