@@ -7,6 +7,10 @@
  *   list:  [{KEY: v, ...}, ...]         explicit tuples (give grid or list, not both)
  *   seeds: N (mesostructure.seed = 1..N for every point) or [s1, s2, ...]; innermost loop
  *   set:   {KEY: value, ...}            applied to every variant
+ *   outputs: folders (default: every variant runs as `lasr run` into its own folder) or
+ *          table (chemistry-only bases: variants are integrated in this process straight
+ *          into sweep.csv and curves.csv, no per-variant folder, no resume: the fast
+ *          path for thousands of points)
  * KEY is a dotted scenario key (nested maps are flattened as in scenarios); an unknown
  * key is an error at its file:line:col.  Values are YAML, re-emitted as flow text and
  * applied exactly as `--set KEY=VALUE`; their types and ranges are checked when the
@@ -42,6 +46,7 @@ typedef struct lasr_sweep {
     char **keys;
     int n_variants;
     lasr_sweep_variant *v;
+    int table;                    /* outputs: table */
 } lasr_sweep;
 
 /* The keys of a sweep file, for `lasr describe` (not part of the scenario schema). */
@@ -81,3 +86,10 @@ typedef struct lasr_sweep_totals {
  * dir/sweep.png.  extra_* go into summary.json as they are (run, skipped counts). */
 int lasr_sweep_collect(lasr_ctx *ctx, const lasr_sweep *sw, const char *dir, double wall_s,
                        int n_run, int n_skipped, int plot, lasr_sweep_totals *tot);
+
+/* outputs: table — run every variant of a chemistry-only sweep in this process and write
+ * dir/sweep.csv (same columns; wall_s per variant), dir/curves.csv (index, t_days and
+ * the fitted column of every variant), summary.json, sweep.gp/png.  A variant that is
+ * not chemistry-only or fails its validation is recorded as failed (exit code 2). */
+int lasr_sweep_run_table(lasr_ctx *ctx, const lasr_sweep *sw, int n_cli, char *const *cli_set,
+                         const char *dir, double t0, int plot, lasr_sweep_totals *tot);

@@ -16,6 +16,9 @@
  * command touches it.
  * Resume: a variant whose folder holds summary.json with status ok is skipped; any other
  * (failed, unfinished, never started) is run again.
+ * outputs: table (chemistry-only sweeps) skips all of the above: rank 0 integrates every
+ * variant in-process into sweep.csv/curves.csv (lasr_sweep_run_table); -j and other
+ * ranks are not used.
  * Exit code: 2 for a bad sweep file, base scenario or options (nothing written); 4 if
  * the results cannot be written; otherwise 0 when every variant is ok, else 3.
  */
@@ -353,6 +356,31 @@ int lasr_cmd_sweep(lasr_ctx *ctx, const lasr_cli *cli)
         if (size > 1)
             MPI_Finalize();
 #endif
+        return code;
+    }
+    if (sw->table) { /* the in-process fast path: one process, no folders (sweep.h) */
+        int code = 0;
+        if (rank == 0) {
+            if (!cli->quiet)
+                printf("lasr sweep: %s: %d variants, outputs: table (in this process)\n", cli->input, sw->n_variants);
+            lasr_sweep_totals tot;
+            rc = lasr_sweep_run_table(ctx, sw, cli->n_set, cli->set, dir, t0, 1, &tot);
+            if (rc != LASR_OK)
+                code = lasr_cli_fail(ctx, rc);
+            else {
+                code = tot.n_failed || tot.n_not_run ? 3 : 0;
+                if (!cli->quiet || code)
+                    printf("lasr sweep: %s -> %s: %d ok, %d failed%s (%.2f s)\n", cli->input, dir, tot.n_ok,
+                           tot.n_failed + tot.n_not_run, code ? " (see sweep.csv)" : "", lasr_wtime() - t0);
+            }
+        }
+#ifdef LASR_HAVE_MPI
+        if (size > 1) {
+            MPI_Bcast(&code, 1, MPI_INT, 0, MPI_COMM_WORLD);
+            MPI_Finalize();
+        }
+#endif
+        lasr_sweep_destroy(&sw);
         return code;
     }
     sweep_run r = {sw, cli, dir, calloc((size_t)sw->n_variants, 1)};

@@ -17,8 +17,10 @@
  * activation energies U = R × slope (arrhenius.csv, and their mean/min/max in
  * summary.json).
  */
+#include "couple/run_chem.h"
 #include "lasr/larive.h"
 #include "lasr/plot.h"
+#include "lasr/scenario.h"
 #include "lasr/summary.h"
 #include "lasr/sweep.h"
 
@@ -547,6 +549,9 @@ static int arrhenius(lasr_ctx *ctx, const lasr_sweep *sw, const char *dir, const
         for (int i = g; i < nv; i++) {
             if (group[i] != g || rows[i].fit_status != LASR_LARIVE_OK)
                 continue;
+            /* τ of different curves (expansion, reaction degree) are not comparable */
+            if (n > 0 && rows[i].fit_of != rows[members[0]].fit_of)
+                continue;
             char *end;
             double T = strtod(sw->v[i].values[kt], &end);
             if (end == sw->v[i].values[kt] || *end)
@@ -631,8 +636,12 @@ static int write_plot(lasr_ctx *ctx, const lasr_sweep *sw, const char *dir, cons
         for (int i = 0; i < sw->n_variants; i += step) {
             if (rows[i].fit_status != LASR_LARIVE_OK || rows[i].fit_of != fit_of)
                 continue;
-            fprintf(f, "%s'%s/series.csv' using (column('t_days')):(column('%s')) every ::1 with lines",
-                    first ? "plot " : ", \\\n     ", sw->v[i].id, fit_of);
+            if (sw->table)
+                fprintf(f, "%s'curves.csv' using (column('index') == %d ? column('t_days') : NaN):(column('fitted')) with lines",
+                        first ? "plot " : ", \\\n     ", i);
+            else
+                fprintf(f, "%s'%s/series.csv' using (column('t_days')):(column('%s')) every ::1 with lines",
+                        first ? "plot " : ", \\\n     ", sw->v[i].id, fit_of);
             first = 0;
         }
     }
@@ -681,8 +690,26 @@ done:
 
 /* ---- collect ------------------------------------------------------------------ */
 
-int lasr_sweep_collect(lasr_ctx *ctx, const lasr_sweep *sw, const char *dir, double wall_s,
+typedef int (*row_fn)(lasr_ctx *ctx, const lasr_sweep *sw, int i, const char *dir, row *r, void *user);
+
+static int collect_folder_row(lasr_ctx *ctx, const lasr_sweep *sw, int i, const char *dir, row *r, void *user)
+{
+    (void)ctx, (void)user;
+    read_row(dir, &sw->v[i], r);
+    return LASR_OK;
+}
+
+static int write_all(lasr_ctx *ctx, const lasr_sweep *sw, const char *dir, double t0, int n_run,
+                     int n_skipped, int plot, lasr_sweep_totals *tot, row_fn get_row, void *user);
+
+int lasr_sweep_collect(lasr_ctx *ctx, const lasr_sweep *sw, const char *dir, double t0,
                        int n_run, int n_skipped, int plot, lasr_sweep_totals *tot)
+{
+    return write_all(ctx, sw, dir, t0, n_run, n_skipped, plot, tot, collect_folder_row, NULL);
+}
+
+static int write_all(lasr_ctx *ctx, const lasr_sweep *sw, const char *dir, double t0, int n_run,
+                     int n_skipped, int plot, lasr_sweep_totals *tot, row_fn get_row, void *user)
 {
     memset(tot, 0, sizeof *tot);
     row *rows = calloc((size_t)sw->n_variants + 1, sizeof *rows);
@@ -706,7 +733,11 @@ int lasr_sweep_collect(lasr_ctx *ctx, const lasr_sweep *sw, const char *dir, dou
         fprintf(f, ",final_%s", final_keys[k]);
     fprintf(f, ",fit_of,fit_status,eps_inf,tau_c,tau_l,fit_rel_rms,message,wall_s\n");
     for (int i = 0; i < sw->n_variants; i++) {
-        read_row(dir, &sw->v[i], &rows[i]);
+        if (get_row(ctx, sw, i, dir, &rows[i], user) != LASR_OK) {
+            fclose(f);
+            free(rows);
+            return ctx->status;
+        }
         write_row(f, sw, &sw->v[i], &rows[i]);
         if (strcmp(rows[i].status, "ok") == 0)
             tot->n_ok++;
@@ -734,7 +765,8 @@ int lasr_sweep_collect(lasr_ctx *ctx, const lasr_sweep *sw, const char *dir, dou
         lasr_summary_int(sum, "n_run", n_run);
         lasr_summary_int(sum, "n_skipped", n_skipped);
         rc = arrhenius(ctx, sw, dir, rows, sum);
-        lasr_summary_num(sum, "wall_s", wall_s);
+        lasr_summary_str(sum, "outputs", sw->table ? "table" : "folders");
+        lasr_summary_num(sum, "wall_s", lasr_wtime() - t0);
         snprintf(path, sizeof path, "%s/summary.json", dir);
         if (rc == LASR_OK)
             rc = lasr_summary_write(ctx, sum, path);
@@ -743,5 +775,125 @@ int lasr_sweep_collect(lasr_ctx *ctx, const lasr_sweep *sw, const char *dir, dou
     if (rc == LASR_OK)
         rc = write_plot(ctx, sw, dir, rows, plot);
     free(rows);
+    return rc;
+}
+
+/* ---- outputs: table --------------------------------------------------------------- */
+
+typedef struct table_run {
+    int n_cli;
+    char *const *cli;
+    FILE *curves;
+} table_run;
+
+static void fmt_num(char *buf, size_t size, double v)
+{
+    if (isfinite(v))
+        snprintf(buf, size, "%.10g", v);
+    else
+        buf[0] = '\0';
+}
+
+/* One variant: load its scenario, integrate the chemistry in memory, fill the row. */
+static int table_row(lasr_ctx *ctx, const lasr_sweep *sw, int i, const char *dir, row *r, void *user)
+{
+    (void)dir;
+    table_run *tr = user;
+    const lasr_sweep_variant *v = &sw->v[i];
+    memset(r, 0, sizeof *r);
+    r->fit_status = -1;
+    r->have_exit = 1;
+    double t0 = lasr_wtime();
+    lasr_ctx *vc;
+    if (lasr_ctx_create(&vc) != LASR_OK)
+        return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
+    int n = v->n_set + tr->n_cli;
+    char **set = malloc((size_t)(n + 1) * sizeof *set);
+    if (!set) {
+        lasr_ctx_destroy(&vc);
+        return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
+    }
+    for (int k = 0; k < v->n_set; k++)
+        set[k] = v->set[k];
+    for (int k = 0; k < tr->n_cli; k++)
+        set[v->n_set + k] = tr->cli[k];
+    lasr_scenario *s = NULL;
+    int rc = lasr_scenario_load(vc, sw->base, n, set, &s);
+    free(set);
+    if (rc == LASR_OK && (strcmp(lasr_scn_str(s, "physics.mechanics"), "none") != 0 ||
+                          !lasr_scn_bool(s, "physics.chemistry")))
+        rc = lasr_error(vc, LASR_ERR_INPUT, "outputs: table runs chemistry-only scenes (physics.mechanics: "
+                        "none); use outputs: folders for this base");
+    lasr_chem_scene sc;
+    int have_sc = 0;
+    lasr_timings tim = {0};
+    if (rc == LASR_OK)
+        have_sc = (rc = lasr_chem_scene_setup(vc, s, &tim, &sc)) == LASR_OK;
+    int64_t n_rows = have_sc ? lasr_chem_scene_n_rows(&sc) : 0, n_done = 0;
+    double *rows = have_sc ? malloc((size_t)(n_rows * LASR_CHEM_N_COLS) * sizeof *rows) : NULL;
+    if (have_sc && !rows)
+        rc = lasr_error(vc, LASR_ERR_NOMEM, "out of memory for the series");
+    lasr_chem_stats st;
+    if (rc == LASR_OK)
+        rc = lasr_chem_scene_integrate(vc, &sc, NULL, NULL, rows, &n_done, &st);
+    r->exit_code = lasr_status_exit_code(rc);
+    snprintf(r->status, sizeof r->status, "%s", rc == LASR_OK ? "ok" : "failed");
+    if (rc != LASR_OK) {
+        snprintf(r->message, sizeof r->message, "%s", vc->message[0] ? vc->message : lasr_status_message(rc));
+        fprintf(stderr, "lasr: sweep: %s: error (exit code %d): %s\n", v->id, r->exit_code, r->message);
+    }
+    if (n_done > 0) {
+        const double *last = rows + (n_done - 1) * LASR_CHEM_N_COLS;
+        fmt_num(r->final[0], sizeof r->final[0], last[LASR_CHEM_COL_T]);
+        fmt_num(r->final[1], sizeof r->final[1], last[LASR_CHEM_COL_ALPHA]);
+        fmt_num(r->final[5], sizeof r->final[5], last[LASR_CHEM_COL_EPS]);
+    }
+    if (rc == LASR_OK) {
+        /* The expansion estimate, or the reaction degree when it does not rise (as for
+         * folders, where these are the series.csv columns eps_free_est, reaction_degree). */
+        double *t = malloc((size_t)n_done * sizeof *t), *y = malloc((size_t)n_done * sizeof *y);
+        static const int cols[2] = {LASR_CHEM_COL_EPS, LASR_CHEM_COL_ALPHA};
+        for (int c = 0; t && y && c < 2; c++) {
+            for (int64_t k = 0; k < n_done; k++) {
+                t[k] = rows[k * LASR_CHEM_N_COLS + LASR_CHEM_COL_T];
+                y[k] = rows[k * LASR_CHEM_N_COLS + cols[c]];
+            }
+            int fs = lasr_larive_fit_curve((int)n_done, t, y, &r->fit);
+            if (r->fit_status < 0 || fs == LASR_LARIVE_OK) {
+                r->fit_status = fs;
+                r->fit_of = fit_columns[c + 1];
+            }
+            if (fs == LASR_LARIVE_OK) {
+                for (int64_t k = 0; k < n_done; k++)
+                    fprintf(tr->curves, "%d,%.10g,%.10g\n", i, t[k], y[k]);
+                fflush(tr->curves); /* complete when gnuplot reads it at the end */
+                break;
+            }
+        }
+        free(t);
+        free(y);
+    }
+    free(rows);
+    if (have_sc)
+        lasr_chem_scene_free(&sc);
+    lasr_scenario_destroy(&s);
+    lasr_ctx_destroy(&vc);
+    r->wall_s = lasr_wtime() - t0;
+    return LASR_OK;
+}
+
+int lasr_sweep_run_table(lasr_ctx *ctx, const lasr_sweep *sw, int n_cli, char *const *cli_set,
+                         const char *dir, double t0, int plot, lasr_sweep_totals *tot)
+{
+    char path[4200];
+    snprintf(path, sizeof path, "%s/curves.csv", dir);
+    table_run tr = {n_cli, cli_set, fopen(path, "w")};
+    if (!tr.curves)
+        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot write: %s", path, strerror(errno));
+    /* One file for every curve: the fitted column of each variant (see fit_of). */
+    fprintf(tr.curves, "index,t_days,fitted\n");
+    int rc = write_all(ctx, sw, dir, t0, sw->n_variants, 0, plot, tot, table_row, &tr);
+    if (fclose(tr.curves) != 0 && rc == LASR_OK)
+        rc = lasr_error(ctx, LASR_ERR_IO, "%s: cannot write (disk full?)", path);
     return rc;
 }

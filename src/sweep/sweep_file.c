@@ -27,6 +27,9 @@ static const lasr_key_def sweep_keys[] = {
      "N (mesostructure.seed = 1..N per point) or a list of seeds; absent: the base's seed"},
     {"set", LASR_T_STRING, NULL, 0, 0, 0, "", NULL,
      "map {KEY: value} of overrides applied to every variant"},
+    {"outputs", LASR_T_ENUM, "folders", 0, 0, 0, "", "folders|table",
+     "folders: each variant is a full run in its own folder (resumable); table: chemistry-only "
+     "variants integrated in-process into sweep.csv and curves.csv only (fast, not resumable)"},
     {NULL, 0, NULL, 0, 0, 0, NULL, NULL, NULL},
 };
 static const lasr_key_table sweep_table = {"sweep file (lasr sweep)", sweep_keys, NULL};
@@ -505,7 +508,7 @@ static int read_root(const parse *p, const yaml_node_t *root, lasr_sweep *sw, ex
     if (root->type != YAML_MAPPING_NODE)
         FAIL_AT(p, root, "a sweep file must be a map (base, grid or list, seeds, set)");
     const yaml_node_t *base_node = NULL;
-    const yaml_node_t *seen[5] = {0};
+    const yaml_node_t *seen[6] = {0};
     for (yaml_node_pair_t *q = root->data.mapping.pairs.start; q < root->data.mapping.pairs.top; q++) {
         yaml_node_t *k = yaml_document_get_node(p->doc, q->key);
         yaml_node_t *v = yaml_document_get_node(p->doc, q->value);
@@ -517,8 +520,8 @@ static int read_root(const parse *p, const yaml_node_t *root, lasr_sweep *sw, ex
             if (strcmp(name, sweep_keys[i].key) == 0)
                 which = i;
         if (which < 0)
-            FAIL_AT(p, k, "unknown sweep key '%s' (expected base, grid, list, seeds or set; scenario "
-                    "keys go under grid, list or set)", name);
+            FAIL_AT(p, k, "unknown sweep key '%s' (expected base, grid, list, seeds, set or outputs; "
+                    "scenario keys go under grid, list or set)", name);
         if (seen[which]) {
             char w0[600];
             where(p, seen[which], w0, sizeof w0);
@@ -547,6 +550,12 @@ static int read_root(const parse *p, const yaml_node_t *root, lasr_sweep *sw, ex
             break;
         case 4:
             rc = walk_keys(p, v, "", "set", set_leaf, e);
+            break;
+        case 5:
+            if (v->type != YAML_SCALAR_NODE || (strcmp((const char *)v->data.scalar.value, "folders") != 0 &&
+                                                strcmp((const char *)v->data.scalar.value, "table") != 0))
+                FAIL_AT(p, v, "outputs: expected folders or table");
+            sw->table = strcmp((const char *)v->data.scalar.value, "table") == 0;
             break;
         }
         if (rc)
