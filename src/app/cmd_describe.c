@@ -2,6 +2,7 @@
  * type, default, bounds, unit and doc, printed from the same tables that drive parsing. */
 #include "cli.h"
 #include "lasr/schema.h"
+#include "lasr/sweep.h"
 
 #include <stdio.h>
 #include <string.h>
@@ -39,7 +40,14 @@ static void print_key(const lasr_key_def *k)
 int lasr_cmd_describe(lasr_ctx *ctx, const lasr_cli *cli)
 {
     int shown = 0;
-    for (const lasr_key_table *t = lasr_schema_tables(); t->name; t++) {
+    /* The scenario schema, then the keys of sweep files (a document type of its own). */
+    lasr_key_table all[64];
+    int n_all = 0;
+    for (const lasr_key_table *t = lasr_schema_tables(); t->name && n_all < 62; t++)
+        all[n_all++] = *t;
+    all[n_all++] = *lasr_sweep_key_table();
+    all[n_all] = (lasr_key_table){NULL, NULL, NULL};
+    for (const lasr_key_table *t = all; t->name; t++) {
         int match = !cli->input || strstr(t->name, cli->input) != NULL;
         for (const lasr_key_def *k = t->keys; !match && k->key; k++)
             match = strncmp(k->key, cli->input, strlen(cli->input)) == 0;
