@@ -44,6 +44,8 @@ typedef struct lasr_chem_config {
     double atol;              /* absolute tolerance on the normalised states */
     double max_step_days;     /* CVodeSetMaxStep; <= 0: no limit */
     lasr_chem_jacobian jacobian;
+    int norm_max;             /* 1: weighted max norm (every aggregate to its tolerance);
+                                 0: CVODE's WRMS norm over all states */
     int64_t max_steps;        /* CVodeSetMaxNumSteps per output interval; <= 0: 100000 */
 } lasr_chem_config;
 

@@ -11,7 +11,15 @@
  * Constraints y ≥ 0 (CVodeSetConstraints: s ≥ 0, M_i ≥ 0; s ≤ 1 is the model's cap),
  * a vector absolute tolerance from the model, CVodeSetMaxStep ≤ the output interval.
  * Table breakpoints of the environment: CVodeSetStopTime there and CVodeReInit, so that
- * BDF does not carry its history across a kink of the right-hand side.  Every CVODE
+ * BDF does not carry its history across a kink of the right-hand side.
+ * Independent variable τ = √t (days^½): every aggregate starts with an infinite
+ * reaction rate (α ∝ √t, the parabolic law), so in t the imbibed water grows like t^{3/2}
+ * with unbounded second derivative and BDF needs a geometric ladder of tiny steps from
+ * t = 0 (88 of 354 steps of chem_ctp_38C fell in the first week).  In τ the solution is
+ * analytic at the start (s = cτ², α a power series in τ): dy/dτ = 2τ f(τ², y), Jacobian
+ * 2τ J.  Output and break times are exact in t (τ = √t is only the integration variable);
+ * the maximum step in t is imposed as CVodeSetMaxStep(√(t_b + Δt_max) − √t_b) at the end
+ * t_b of each stretch, which bounds every t-step of that stretch.  Every CVODE
  * return value is checked; failures name the flag (CVodeGetReturnFlagName) and the time.
  */
 #include "lasr/chem.h"
@@ -33,7 +41,7 @@ struct lasr_chem {
     int64_t n;
     int b;
     double *D, *aux, *blk; /* blk: n b² Jacobian blocks (KLU path only) */
-    double t;
+    double t, tau;          /* current time (days) and the integration variable √t */
     SUNContext sunctx;
     void *cv;
     N_Vector y, atolv, constr;
@@ -221,35 +229,58 @@ static SUNLinearSolver block_solver_new(SUNContext sunctx)
     return S;
 }
 
+/* Weighted max norm max_i |x_i w_i|, installed in place of the WRMS norm when
+ * cfg.norm_max is set.  The RMS over all states divides one aggregate's error by √(n b):
+ * with 1e4 aggregates a single one may be 100 times off its tolerance and pass (measured:
+ * a 12 mm aggregate at 90 °C overshot its equilibrium water by 1.4e-4 at rtol 1e-6).  The
+ * aggregates are independent, so each one is held to its own tolerance. */
+static realtype wmax_norm(N_Vector x, N_Vector w)
+{
+    const double *xv = NV_DATA_S(x), *wv = NV_DATA_S(w);
+    double m = 0.0;
+    for (sunindextype i = 0, n = NV_LENGTH_S(x); i < n; i++) {
+        double v = fabs(xv[i] * wv[i]);
+        m = v > m ? v : m;
+    }
+    return m;
+}
+
 /* ---- CVODE callbacks ------------------------------------------------------------- */
 
-static int rhs_cb(realtype t, N_Vector y, N_Vector ydot, void *user)
+/* dy/dτ = 2τ f(τ², y) */
+static int rhs_cb(realtype tau, N_Vector y, N_Vector ydot, void *user)
 {
     lasr_chem *c = user;
     lasr_asr_env e;
-    lasr_env_at(c->env, t, &e);
-    c->cfg.ops->rhs(c->cfg.par, &e, c->n, c->aux, NV_DATA_S(y), NV_DATA_S(ydot));
+    lasr_env_at(c->env, tau * tau, &e);
+    double *yd = NV_DATA_S(ydot);
+    c->cfg.ops->rhs(c->cfg.par, &e, c->n, c->aux, NV_DATA_S(y), yd);
+    for (int64_t i = 0, N = c->n * c->b; i < N; i++)
+        yd[i] *= 2.0 * tau;
     return 0;
 }
 
-static int jac_block_cb(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *user,
+static int jac_block_cb(realtype tau, N_Vector y, N_Vector fy, SUNMatrix J, void *user,
                         N_Vector t1, N_Vector t2, N_Vector t3)
 {
     (void)fy, (void)t1, (void)t2, (void)t3;
     lasr_chem *c = user;
     lasr_asr_env e;
-    lasr_env_at(c->env, t, &e);
-    c->cfg.ops->jac(c->cfg.par, &e, c->n, c->aux, NV_DATA_S(y), BM(J)->data);
+    lasr_env_at(c->env, tau * tau, &e);
+    double *d = BM(J)->data;
+    c->cfg.ops->jac(c->cfg.par, &e, c->n, c->aux, NV_DATA_S(y), d);
+    for (int64_t i = 0, N = c->n * c->b * c->b; i < N; i++)
+        d[i] *= 2.0 * tau;
     return 0;
 }
 
-static int jac_klu_cb(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *user,
+static int jac_klu_cb(realtype tau, N_Vector y, N_Vector fy, SUNMatrix J, void *user,
                       N_Vector t1, N_Vector t2, N_Vector t3)
 {
     (void)fy, (void)t1, (void)t2, (void)t3;
     lasr_chem *c = user;
     lasr_asr_env e;
-    lasr_env_at(c->env, t, &e);
+    lasr_env_at(c->env, tau * tau, &e);
     int b = c->b, bb = b * b;
     c->cfg.ops->jac(c->cfg.par, &e, c->n, c->aux, NV_DATA_S(y), c->blk);
     /* CSC of the full blocks: column j = b i + col holds rows b i .. b i + b − 1. */
@@ -263,7 +294,7 @@ static int jac_klu_cb(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *us
             int64_t k = (b * i + col) * b;
             for (int r = 0; r < b; r++) {
                 row[k + r] = (sunindextype)(b * i + r);
-                val[k + r] = c->blk[i * bb + r * b + col];
+                val[k + r] = 2.0 * tau * c->blk[i * bb + r * b + col];
             }
         }
     return 0;
@@ -319,6 +350,8 @@ int lasr_chem_create(lasr_ctx *ctx, const lasr_chem_config *cfg, const lasr_env 
         rc = lasr_error(ctx, LASR_ERR_NOMEM, "out of memory for %lld chemistry states", (long long)N);
         goto fail;
     }
+    if (cfg->norm_max)
+        c->y->ops->nvwrmsnorm = wmax_norm; /* cloned into every CVODE work vector */
     cfg->ops->initial(cfg->par, n, c->aux, NV_DATA_S(c->y));
     cfg->ops->abstol(cfg->par, cfg->atol, n, c->aux, NV_DATA_S(c->atolv));
     N_VConst(1.0, c->constr); /* every state >= 0 */
@@ -328,7 +361,7 @@ int lasr_chem_create(lasr_ctx *ctx, const lasr_chem_config *cfg, const lasr_env 
         rc = lasr_error(ctx, LASR_ERR_NOMEM, "chemistry: CVodeCreate failed");
         goto fail;
     }
-    c->t = 0.0;
+    c->t = c->tau = 0.0;
     if ((flag = CVodeInit(c->cv, rhs_cb, 0.0, c->y)) < 0) {
         rc = cv_fail(ctx, "CVodeInit", flag, 0.0);
         goto fail;
@@ -336,8 +369,7 @@ int lasr_chem_create(lasr_ctx *ctx, const lasr_chem_config *cfg, const lasr_env 
     if ((flag = CVodeSVtolerances(c->cv, cfg->rtol, c->atolv)) < 0 ||
         (flag = CVodeSetUserData(c->cv, c)) < 0 ||
         (flag = CVodeSetConstraints(c->cv, c->constr)) < 0 ||
-        (flag = CVodeSetMaxNumSteps(c->cv, cfg->max_steps > 0 ? (long)cfg->max_steps : 100000)) < 0 ||
-        (cfg->max_step_days > 0.0 && (flag = CVodeSetMaxStep(c->cv, cfg->max_step_days)) < 0)) {
+        (flag = CVodeSetMaxNumSteps(c->cv, cfg->max_steps > 0 ? (long)cfg->max_steps : 100000)) < 0) {
         rc = cv_fail(ctx, "CVODE set-up", flag, 0.0);
         goto fail;
     }
@@ -447,21 +479,28 @@ int lasr_chem_advance(lasr_ctx *ctx, lasr_chem *c, double t_out)
     while (c->t < t_out) {
         double tb = lasr_env_next_break(c->env, c->t);
         double target = fmin(t_out, tb);
-        if (target - c->t <= 1e-12 * fmax(1.0, fabs(target))) {
+        if (sqrt(target) - c->tau <= 1e-12 * fmax(1.0, sqrt(target))) {
             /* Closer than CVODE can step (CV_TOO_CLOSE): the state moves by O(1e-12 rate). */
             c->t = target;
+            c->tau = sqrt(target);
             continue;
         }
-        int flag = CVodeSetStopTime(c->cv, target);
+        double tau_target = sqrt(target);
+        int flag = CVodeSetStopTime(c->cv, tau_target);
         if (flag < 0)
             return cv_fail(ctx, "CVodeSetStopTime", flag, c->t);
-        realtype tret = c->t;
-        flag = CVode(c->cv, target, c->y, &tret, CV_NORMAL);
+        if (c->cfg.max_step_days > 0.0 &&
+            (flag = CVodeSetMaxStep(c->cv, sqrt(target + c->cfg.max_step_days) - tau_target)) < 0)
+            return cv_fail(ctx, "CVodeSetMaxStep", flag, c->t);
+        realtype tret = c->tau;
+        flag = CVode(c->cv, tau_target, c->y, &tret, CV_NORMAL);
         if (flag < 0) {
             /* y holds the solution at tret, the last time CVODE reached successfully. */
-            c->t = tret;
-            return cv_fail(ctx, "CVode", flag, tret);
+            c->tau = tret;
+            c->t = tret * tret;
+            return cv_fail(ctx, "CVode", flag, c->t);
         }
+        c->tau = tau_target;
         c->t = target;
         for (int64_t i = 0; i < c->n * c->b; i++)
             if (!isfinite(NV_DATA_S(c->y)[i]))
@@ -480,7 +519,7 @@ int lasr_chem_advance(lasr_ctx *ctx, lasr_chem *c, double t_out)
             c->base.nsetups += cur.nsetups;
             c->base.njev += cur.njev;
             c->base.nreinit++;
-            if ((flag = CVodeReInit(c->cv, c->t, c->y)) < 0)
+            if ((flag = CVodeReInit(c->cv, c->tau, c->y)) < 0)
                 return cv_fail(ctx, "CVodeReInit", flag, c->t);
         }
     }

@@ -20,6 +20,10 @@ const lasr_key_def lasr_keys_chem[] = {
     {"solver.cvode_jacobian", LASR_T_ENUM, "block", 0, 0, 0, "", "block|klu",
      "linear solver of the block-diagonal chemistry Jacobian: exact 2x2 block inverse, or KLU "
      "on the sparse matrix"},
+    {"solver.cvode_norm", LASR_T_ENUM, "wrms", 0, 0, 0, "", "wrms|max",
+     "error norm of the chemistry: wrms is CVODE's root mean square over all states (the "
+     "series to the tolerance, single aggregates may drift ~sqrt(n) further); max holds every "
+     "aggregate to the tolerances (2-4x the steps)"},
     {"solver.cvode_max_step_days", LASR_T_DOUBLE, NULL, 0, 1e6, LASR_KEY_MIN_EXCLUSIVE, "day",
      NULL, "largest CVODE step (default: time.output_interval_days)"},
     {NULL, 0, NULL, 0, 0, 0, NULL, NULL, NULL},

@@ -75,6 +75,7 @@ int lasr_chem_scene_setup(lasr_ctx *ctx, const lasr_scenario *s, lasr_timings *t
         .jacobian = strcmp(lasr_scn_str(s, "solver.cvode_jacobian"), "klu") == 0
                         ? LASR_CHEM_JAC_KLU
                         : LASR_CHEM_JAC_BLOCK,
+        .norm_max = strcmp(lasr_scn_str(s, "solver.cvode_norm"), "max") == 0,
         .max_steps = 100000,
     };
 

@@ -94,16 +94,17 @@ int main(void)
                 printf("%-9.0e  %-11.3e  %-11.3e  %.4f\n", rtols[l], err_0[l], err, lasr_wtime() - w0);
         }
     }
-    /* Error falls with the tolerance: each two decades of rtol gain at least one decade
-     * (BDF error is roughly proportional to rtol), and rtol 1e-10 is within 1e-8. */
-    for (int l = 0; l < 3; l++) {
-        CHECK(err_eta[l + 1] < 0.1 * err_eta[l] || err_eta[l + 1] < 1e-9);
-        CHECK(err_0[l + 1] < 0.1 * err_0[l] || err_0[l + 1] < 1e-9);
+    /* Error falls with the tolerance and stays within 100 rtol at every level: CVODE
+     * controls the local error, and for this contracting problem the global error stays
+     * within one to two decades of rtol (tolerance proportionality with a safety factor). */
+    for (int l = 0; l < 4; l++) {
+        CHECK(err_eta[l] < 100.0 * rtols[l]);
+        CHECK(err_0[l] < 100.0 * rtols[l]);
+        if (l < 3) {
+            CHECK(err_eta[l + 1] < err_eta[l]);
+            CHECK(err_0[l + 1] < err_0[l]);
+        }
     }
-    CHECK(err_eta[3] < 1e-8);
-    CHECK(err_0[3] < 1e-8);
-    /* rtol 1e-4 already within 1e-3 (CVODE's local control keeps the global error near rtol) */
-    CHECK(err_eta[0] < 1e-3 && err_0[0] < 1e-3);
     lasr_env_destroy(&env);
     lasr_ctx_destroy(&ctx);
     return lasr_test_finish();

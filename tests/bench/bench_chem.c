@@ -1,0 +1,101 @@
+/* bench_chem.c — chemistry benchmark (BENCHMARKS.md, "Chemistry (issue 4)"): for N
+ * aggregates (Fuller 6–12 mm, the chem_ctp_38C mix) over two years at 38 °C and rtol 1e-6,
+ * the run time, peak memory and CVODE statistics of each Jacobian strategy, the cost per
+ * aggregate per right-hand-side evaluation inside the run (run time / (nfe N)) against
+ * the RHS arithmetic alone (the kernel timed in a loop), and the cost of one N_Vector
+ * norm for scale.  Usage: bench_chem N [block|klu] */
+#include "asr_alnaggar2013.h"
+#include "lasr/chem.h"
+#include "lasr/geom.h"
+
+#include <nvector/nvector_serial.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/resource.h>
+
+int main(int argc, char **argv)
+{
+    int64_t n = argc > 1 ? atoll(argv[1]) : 100000;
+    int klu = argc > 2 && strcmp(argv[2], "klu") == 0;
+    lasr_ctx *ctx;
+    lasr_ctx_create(&ctx);
+    lasr_asr_alnaggar_params p;
+    lasr_asr_alnaggar_defaults(&p);
+    lasr_mix mix = {.d_min = 6, .d_max = 12, .fuller_n = 0.5};
+    double *D = malloc((size_t)n * sizeof(double));
+    for (int64_t i = 0; i < n; i++)
+        D[i] = lasr_sieve_diameter(&mix, (i + 0.5) / (double)n);
+    lasr_history T = {.kind = LASR_HIST_CONST, .value = 311.15};
+    lasr_history H = {.kind = LASR_HIST_CONST, .value = 1.0};
+    lasr_env *env;
+    lasr_env_create(ctx, &T, 0.0, &H, &env);
+
+    /* RHS arithmetic alone, at a mid-run state */
+    const lasr_asr_ops *ops = &lasr_asr_alnaggar2013_ops;
+    double *aux = malloc((size_t)(n * ops->n_aux) * sizeof(double));
+    double *y = malloc(2 * (size_t)n * sizeof(double)), *yd = malloc(2 * (size_t)n * sizeof(double));
+    ops->prepare(&p, n, D, aux);
+    for (int64_t i = 0; i < n; i++) {
+        y[2 * i] = 0.5 * (double)(i % 1000) / 1000.0;
+        y[2 * i + 1] = 0.3;
+    }
+    lasr_asr_env e = {311.15, 1.0};
+    int reps = (int)(2e7 / (double)n) + 1;
+    double t0 = lasr_wtime();
+    for (int r = 0; r < reps; r++)
+        ops->rhs(&p, &e, n, aux, y, yd);
+    double ns_rhs = (lasr_wtime() - t0) / ((double)reps * (double)n) * 1e9;
+
+    /* one WRMS norm over the 2n states */
+    SUNContext sctx;
+    SUNContext_Create(NULL, &sctx);
+    N_Vector v = N_VMake_Serial(2 * n, yd, sctx), w = N_VMake_Serial(2 * n, y, sctx);
+    t0 = lasr_wtime();
+    double acc = 0.0;
+    for (int r = 0; r < reps; r++)
+        acc += N_VWrmsNorm(v, w);
+    double ns_norm = (lasr_wtime() - t0) / ((double)reps * (double)n) * 1e9;
+
+    lasr_chem_config cfg = {.ops = ops, .par = &p, .rtol = 1e-6, .atol = 1e-9,
+                            .max_step_days = 7.0,
+                            .jacobian = klu ? LASR_CHEM_JAC_KLU : LASR_CHEM_JAC_BLOCK};
+    lasr_chem *c;
+    t0 = lasr_wtime();
+    if (lasr_chem_create(ctx, &cfg, env, n, D, &c)) {
+        fprintf(stderr, "%s\n", ctx->message);
+        return 1;
+    }
+    double *alpha = malloc((size_t)n * sizeof(double));
+    for (int k = 1; k <= 105; k++) {
+        if (lasr_chem_advance(ctx, c, k < 105 ? 7.0 * k : 730.0)) {
+            fprintf(stderr, "%s\n", ctx->message);
+            return 1;
+        }
+        if (getenv("BENCH_TRACE") && (k & (k - 1)) == 0) {
+            lasr_chem_stats s1;
+            lasr_chem_get_stats(c, &s1);
+            printf("  t=%5.0f d  nst=%ld\n", 7.0 * k, s1.nst);
+        }
+    }
+    lasr_chem_observe(c, alpha, NULL, NULL);
+    double wall = lasr_wtime() - t0;
+    lasr_chem_stats st;
+    lasr_chem_get_stats(c, &st);
+    struct rusage ru;
+    getrusage(RUSAGE_SELF, &ru);
+    printf("N=%lld jac=%s wall=%.3f s  peak_rss=%.1f MB  nst=%ld nfe=%ld nni=%ld nsetups=%ld njev=%ld "
+           "netf=%ld ncfn=%ld  run/(nfe N)=%.1f ns  rhs_alone=%.1f ns  wrms_norm=%.2f ns per aggregate "
+           "(check %g %g)\n",
+           (long long)n, klu ? "klu" : "block", wall, ru.ru_maxrss / 1024.0, st.nst, st.nfe, st.nni,
+           st.nsetups, st.njev, st.netf, st.ncfn, wall / ((double)st.nfe * (double)n) * 1e9, ns_rhs,
+           ns_norm, acc > 0 ? 1.0 : 0.0, alpha[0]);
+    lasr_chem_destroy(&c);
+    N_VDestroy(v);
+    N_VDestroy(w);
+    SUNContext_Free(&sctx);
+    lasr_env_destroy(&env);
+    lasr_ctx_destroy(&ctx);
+    free(D), free(aux), free(y), free(yd), free(alpha);
+    return 0;
+}
