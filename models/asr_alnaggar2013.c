@@ -42,7 +42,7 @@
  * Default parameters — CALIBRATED BY THIS PROJECT (the 2013 table could not be read), see
  * models/README.md for the procedure and what they reproduce.  Targets (asr.md §5) for the
  * concrete prism test scene scenarios/chem_ctp_38C.yaml (38 °C, RH 1, 5.25 kg/m³ alkali,
- * Fuller 4–16 mm, 420 kg/m³ cement): no measurable free expansion (eps_free_est < 1e-4) in
+ * Fuller 6–12 mm, 420 kg/m³ cement): no measurable free expansion (eps_free_est < 1e-4) in
  * the first four weeks, an S-shaped curve, 0.1–0.3 % free linear expansion after one year,
  * none at or below 3 kg/m³.  The values are the defaults of the key table below.
  */
