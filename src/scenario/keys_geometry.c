@@ -1,10 +1,19 @@
 /* keys_geometry.c — scenario keys of the specimen and the mesostructure (ldpm.md §1–2),
  * and their cross-key checks: d_min ≤ d_max, the specimen larger than d_max, a mix
- * that leaves aggregate to simulate. */
+ * that leaves aggregate to simulate, and a particle count the machine can hold.
+ *
+ * Count estimate (before anything is allocated): aggregates N_a = v_a0 V / (π/6 ⟨d³⟩)
+ * with ⟨d³⟩ the closed-form mean cube of the sieve (the count the sieve will draw), and
+ * boundary nodes N_b = A / (s d0)² on the surface A at spacing s·d0.  A mesh takes
+ * about 20 kB per particle (measured: 20 164 particles, 384 MB peak in `lasr mesh`),
+ * so LASR_MAX_PARTICLES = 2·10⁶ (≈ 40 GB) is beyond any machine the project targets;
+ * a scenario that asks for more is refused instead of failing deep in an allocation. */
 #include "lasr/scenario.h"
 #include "lasr/geom.h"
 #include <math.h>
 #include <string.h>
+
+#define LASR_MAX_PARTICLES 2e6
 
 const lasr_key_def lasr_keys_specimen[] = {
     {"specimen.shape", LASR_T_ENUM, "prism", 0, 0, 0, "", "prism|cylinder",
@@ -97,6 +106,30 @@ int lasr_validate_geometry(lasr_ctx *ctx, const lasr_scenario *s)
      * above 0.5 can never be placed, so say so before any work is done.  Fractions
      * below that may still jam in small specimens; placement reports those. */
     double va0 = lasr_mix_simulated_fraction(&mix);
+    double volume, area;
+    if (strcmp(shape, "prism") == 0) {
+        double v[3];
+        lasr_scn_vec3(s, "specimen.size_mm", v);
+        volume = v[0] * v[1] * v[2];
+        area = 2.0 * (v[0] * v[1] + v[1] * v[2] + v[0] * v[2]);
+    } else {
+        double dia = lasr_scn_num(s, "specimen.diameter_mm");
+        double h = lasr_scn_num(s, "specimen.height_mm");
+        volume = M_PI / 4.0 * dia * dia * h;
+        area = M_PI * dia * h + M_PI / 2.0 * dia * dia;
+    }
+    double spacing = lasr_scn_num(s, "mesostructure.boundary_spacing") * d0;
+    double n_agg = va0 * volume / (M_PI / 6.0 * lasr_sieve_mean_cube(&mix));
+    double n_bnd = area / (spacing * spacing);
+    /* Blame d_min if it was given, else the specimen size (one of the two was). */
+    if (!(n_agg + n_bnd <= LASR_MAX_PARTICLES))
+        return lasr_scn_key_error(ctx, s,
+                                  lasr_scn_is_set(s, "mesostructure.d_min_mm") || !lasr_scn_is_set(s, key)
+                                      ? "mesostructure.d_min_mm" : key,
+                                  "the mesostructure would hold about %.3g particles (%.3g aggregates, "
+                                  "%.3g boundary nodes), more than the limit of %.0e: raise d_min_mm or "
+                                  "shrink the specimen",
+                                  n_agg + n_bnd, n_agg, n_bnd, LASR_MAX_PARTICLES);
     if (va0 > 0.5)
         return lasr_scn_key_error(ctx, s, "mesostructure.d_min_mm",
                                   "the simulated aggregate fraction v_a0 = %.3f cannot be packed by "

@@ -5,7 +5,12 @@
  * cross-key checks of every table.  Nested maps and dotted keys are equivalent
  * (`specimen: {shape: prism}` = `specimen.shape: prism`).  A key may appear once.
  * Before libyaml builds its (recursive) document tree, the text is scanned for flow
- * nesting deeper than LASR_MAX_DEPTH, so that hostile input cannot exhaust the stack.
+ * nesting deeper than LASR_MAX_DEPTH, so that hostile input cannot exhaust the stack,
+ * and then run through libyaml's event parser once, which refuses what a scenario has
+ * no use for and could only mislead: anchors and aliases (an alias would share one
+ * value between keys and report errors at the anchor's position; an alias bomb stays
+ * harmless either way), explicit tags (`!!python/object`, `!!str 5`: the schema alone
+ * decides types), and block nesting deeper than LASR_MAX_DEPTH.
  */
 #include "scenario_impl.h"
 
@@ -78,9 +83,11 @@ static const char *suggest(const lasr_scenario *s, const char *key)
     return bd <= 4 ? best : NULL;
 }
 
-static int unknown_key(lasr_ctx *ctx, const lasr_scenario *s, const char *where, const char *key)
+static int unknown_key(lasr_ctx *ctx, const lasr_scenario *s, const char *where, const char *raw)
 {
-    const char *sug = suggest(s, key);
+    char key[84];
+    lasr_value_show(raw, key, sizeof key);
+    const char *sug = suggest(s, raw);
     if (sug)
         return lasr_error(ctx, LASR_ERR_INPUT, "%s: unknown key '%s' (did you mean '%s'?)", where, key, sug);
     return lasr_error(ctx, LASR_ERR_INPUT,
@@ -99,11 +106,12 @@ static int load_mapping(lasr_ctx *ctx, lasr_scenario *s, yaml_document_t *doc, y
         if (k->type != YAML_SCALAR_NODE)
             return lasr_error(ctx, LASR_ERR_INPUT, "%s: a key must be a plain name, not %s", where,
                               k->type == YAML_SEQUENCE_NODE ? "a list" : "a map");
-        char full[512];
+        char full[512], shown[84];
         const char *name = (const char *)k->data.scalar.value;
         size_t lp = strlen(prefix), ln = strlen(name);
         if (lp + ln + 2 > sizeof full)
-            return lasr_error(ctx, LASR_ERR_INPUT, "%s: key too long", where);
+            return lasr_error(ctx, LASR_ERR_INPUT, "%s: key too long (%zu characters): '%s'", where,
+                              lp + ln + 1, lasr_value_show(name, shown, sizeof shown));
         memcpy(full, prefix, lp);
         if (lp)
             full[lp++] = '.';
@@ -121,11 +129,22 @@ static int load_mapping(lasr_ctx *ctx, lasr_scenario *s, yaml_document_t *doc, y
                      v->start_mark.column + 1);
             continue;
         }
+        /* A leaf key given twice (in one map, or nested and dotted) is caught above
+         * through val->set.  A section given twice in one map is a duplicate too, even
+         * when its keys differ: YAML requires unique keys in a map. */
+        for (yaml_node_pair_t *q = map->data.mapping.pairs.start; q < p; q++) {
+            yaml_node_t *kq = yaml_document_get_node(doc, q->key);
+            if (kq->type == YAML_SCALAR_NODE && strcmp((const char *)kq->data.scalar.value, name) == 0)
+                return lasr_error(ctx, LASR_ERR_INPUT, "%s: duplicated key '%s%s%s' (first given at %s:%zu:%zu)",
+                                  where, prefix, *prefix ? "." : "",
+                                  lasr_value_show(name, shown, sizeof shown), file,
+                                  kq->start_mark.line + 1, kq->start_mark.column + 1);
+        }
         if (!is_section(s, full))
             return unknown_key(ctx, s, where, full);
         if (v->type != YAML_MAPPING_NODE)
             return lasr_error(ctx, LASR_ERR_INPUT, "%s: '%s' is a section and needs a map of keys, not %s",
-                              where, full,
+                              where, lasr_value_show(full, shown, sizeof shown),
                               v->type == YAML_SEQUENCE_NODE ? "a list" : "a single value");
         int rc = load_mapping(ctx, s, doc, v, full, file);
         if (rc != LASR_OK)
@@ -172,6 +191,95 @@ static int too_deep(const char *text, size_t len, size_t *line, size_t *col)
     return 0;
 }
 
+/* Line and column (1-based) of byte `offset` of `text`: libyaml's reader errors (bad
+ * UTF-8) carry only an offset. */
+static void offset_mark(const char *text, size_t len, size_t offset, size_t *line, size_t *col)
+{
+    *line = 1;
+    *col = 1;
+    for (size_t i = 0; i < offset && i < len; i++) {
+        if (text[i] == '\n') {
+            (*line)++;
+            *col = 1;
+        } else if (((unsigned char)text[i] & 0xC0) != 0x80) {
+            (*col)++;
+        }
+    }
+}
+
+static int syntax_error(lasr_ctx *ctx, const yaml_parser_t *parser, const char *text, size_t len,
+                        const char *name)
+{
+    size_t line = parser->problem_mark.line + 1, col = parser->problem_mark.column + 1;
+    if (parser->error == YAML_READER_ERROR)
+        offset_mark(text, len, parser->problem_offset, &line, &col);
+    return lasr_error(ctx, LASR_ERR_INPUT, "%s:%zu:%zu: YAML syntax error: %s%s%s", name, line, col,
+                      parser->problem ? parser->problem : "unreadable", parser->context ? " " : "",
+                      parser->context ? parser->context : "");
+}
+
+/* One pass over libyaml's events: syntax errors with their position, and the refusal
+ * of anchors, aliases, tags and deep block nesting (see the banner). */
+static int check_events(lasr_ctx *ctx, const char *text, size_t len, const char *name)
+{
+    yaml_parser_t parser;
+    if (!yaml_parser_initialize(&parser))
+        return lasr_error(ctx, LASR_ERR_NOMEM, "%s: cannot initialise the YAML parser", name);
+    yaml_parser_set_input_string(&parser, (const unsigned char *)text, len);
+    int rc = LASR_OK, depth = 0, done = 0;
+    char shown[84];
+    while (rc == LASR_OK && !done) {
+        yaml_event_t ev;
+        if (!yaml_parser_parse(&parser, &ev)) {
+            rc = syntax_error(ctx, &parser, text, len, name);
+            break;
+        }
+        size_t line = ev.start_mark.line + 1, col = ev.start_mark.column + 1;
+        const yaml_char_t *anchor = NULL, *tag = NULL;
+        switch (ev.type) {
+        case YAML_ALIAS_EVENT:
+            rc = lasr_error(ctx, LASR_ERR_INPUT, "%s:%zu:%zu: YAML aliases (*%s) are not supported in "
+                            "scenarios: write the value out", name, line, col,
+                            lasr_value_show((const char *)ev.data.alias.anchor, shown, sizeof shown));
+            break;
+        case YAML_SCALAR_EVENT:
+            anchor = ev.data.scalar.anchor;
+            tag = ev.data.scalar.tag;
+            break;
+        case YAML_SEQUENCE_START_EVENT:
+        case YAML_MAPPING_START_EVENT:
+            anchor = ev.type == YAML_SEQUENCE_START_EVENT ? ev.data.sequence_start.anchor
+                                                          : ev.data.mapping_start.anchor;
+            tag = ev.type == YAML_SEQUENCE_START_EVENT ? ev.data.sequence_start.tag
+                                                       : ev.data.mapping_start.tag;
+            if (++depth > LASR_MAX_DEPTH)
+                rc = lasr_error(ctx, LASR_ERR_INPUT, "%s:%zu:%zu: nesting deeper than %d levels", name,
+                                line, col, LASR_MAX_DEPTH);
+            break;
+        case YAML_SEQUENCE_END_EVENT:
+        case YAML_MAPPING_END_EVENT:
+            depth--;
+            break;
+        case YAML_STREAM_END_EVENT:
+            done = 1;
+            break;
+        default:
+            break;
+        }
+        if (rc == LASR_OK && anchor)
+            rc = lasr_error(ctx, LASR_ERR_INPUT, "%s:%zu:%zu: YAML anchors (&%s) are not supported in "
+                            "scenarios: write each value out", name, line, col,
+                            lasr_value_show((const char *)anchor, shown, sizeof shown));
+        if (rc == LASR_OK && tag)
+            rc = lasr_error(ctx, LASR_ERR_INPUT, "%s:%zu:%zu: YAML tags (%s) are not supported in "
+                            "scenarios: the schema gives every key its type", name, line, col,
+                            lasr_value_show((const char *)tag, shown, sizeof shown));
+        yaml_event_delete(&ev);
+    }
+    yaml_parser_delete(&parser);
+    return rc;
+}
+
 static int parse_text(lasr_ctx *ctx, const char *text, size_t len, const char *name,
                       yaml_document_t *doc)
 {
@@ -181,15 +289,15 @@ static int parse_text(lasr_ctx *ctx, const char *text, size_t len, const char *n
     if (too_deep(text, len, &line, &col))
         return lasr_error(ctx, LASR_ERR_INPUT, "%s:%zu:%zu: nesting deeper than %d levels", name, line,
                           col, LASR_MAX_DEPTH);
+    int ev_rc = check_events(ctx, text, len, name);
+    if (ev_rc != LASR_OK)
+        return ev_rc;
     yaml_parser_t parser;
     if (!yaml_parser_initialize(&parser))
         return lasr_error(ctx, LASR_ERR_NOMEM, "%s: cannot initialise the YAML parser", name);
     yaml_parser_set_input_string(&parser, (const unsigned char *)text, len);
     if (!yaml_parser_load(&parser, doc)) {
-        int rc = lasr_error(ctx, LASR_ERR_INPUT, "%s:%zu:%zu: YAML syntax error: %s%s%s", name,
-                            parser.problem_mark.line + 1, parser.problem_mark.column + 1,
-                            parser.problem ? parser.problem : "unreadable",
-                            parser.context ? " " : "", parser.context ? parser.context : "");
+        int rc = syntax_error(ctx, &parser, text, len, name);
         yaml_parser_delete(&parser);
         return rc;
     }
@@ -197,17 +305,17 @@ static int parse_text(lasr_ctx *ctx, const char *text, size_t len, const char *n
     yaml_document_t extra;
     if (yaml_parser_load(&parser, &extra)) {
         int more = yaml_document_get_root_node(&extra) != NULL;
-        size_t l2 = parser.mark.line;
+        size_t l2 = extra.start_mark.line + 1, c2 = extra.start_mark.column + 1;
         yaml_document_delete(&extra);
         if (more) {
             yaml_parser_delete(&parser);
             yaml_document_delete(doc);
-            return lasr_error(ctx, LASR_ERR_INPUT, "%s:%zu:1: only one YAML document per scenario file", name, l2);
+            return lasr_error(ctx, LASR_ERR_INPUT,
+                              "%s:%zu:%zu: only one YAML document per scenario file (a second one starts here)",
+                              name, l2, c2);
         }
     } else {
-        int rc = lasr_error(ctx, LASR_ERR_INPUT, "%s:%zu:%zu: YAML syntax error: %s", name,
-                            parser.problem_mark.line + 1, parser.problem_mark.column + 1,
-                            parser.problem ? parser.problem : "unreadable");
+        int rc = syntax_error(ctx, &parser, text, len, name);
         yaml_parser_delete(&parser);
         yaml_document_delete(doc);
         return rc;
@@ -220,6 +328,9 @@ static int apply_set(lasr_ctx *ctx, lasr_scenario *s, const char *arg)
 {
     char where[LASR_ORIGIN_MAX];
     snprintf(where, sizeof where, "--set %s", arg);
+    for (char *c = where; *c; c++) /* the argument is echoed in messages: keep them one line */
+        if ((unsigned char)*c < 0x20 || *c == 0x7f)
+            *c = '?';
     const char *eq = strchr(arg, '=');
     if (!eq || eq == arg)
         return lasr_error(ctx, LASR_ERR_INPUT, "%s: expected KEY=VALUE", where);

@@ -36,6 +36,9 @@ int lasr_value_parse(lasr_ctx *ctx, const lasr_key_def *def, yaml_document_t *do
                      lasr_value *out);
 /* Release what a value owns (string, history arrays) and zero those fields. */
 void lasr_value_clear(lasr_value *v);
+/* A text from the input made fit for a one-line message: control characters become
+ * '?', and it is cut (with "...") to fit `size`.  Returns buf. */
+const char *lasr_value_show(const char *text, char *buf, size_t size);
 /* Render a value as YAML flow text into buf. */
 void lasr_value_format(const lasr_value *v, char *buf, size_t size);
 

@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 /* Position of a node as "file:line:col" when parsing a file, else the --set text. */
 static void node_where(const char *file, int use_marks, const char *where, const yaml_node_t *n,
@@ -22,6 +23,8 @@ static void node_where(const char *file, int use_marks, const char *where, const
 
 #define FAIL(...)                                                                             \
     do {                                                                                      \
+        char show_buf_[84];                                                                   \
+        (void)show_buf_;                                                                      \
         char w_[LASR_ORIGIN_MAX], m_[1024];                                                   \
         node_where(file, use_marks, where, node, w_, sizeof w_);                              \
         snprintf(m_, sizeof m_, __VA_ARGS__);                                                 \
@@ -29,6 +32,32 @@ static void node_where(const char *file, int use_marks, const char *where, const
     } while (0)
 
 static const char *scalar_text(const yaml_node_t *n) { return (const char *)n->data.scalar.value; }
+
+const char *lasr_value_show(const char *text, char *buf, size_t size)
+{
+    size_t o = 0, i = 0;
+    if (size < 4) {
+        if (size)
+            buf[0] = '\0';
+        return buf;
+    }
+    for (; text[i] && o + 1 < size; i++)
+        buf[o++] = ((unsigned char)text[i] < 0x20 || text[i] == 0x7f) ? '?' : text[i];
+    if (text[i]) {
+        /* Cut: end on "..." and never inside a UTF-8 sequence. */
+        o = size - 4;
+        while (o > 0 && ((unsigned char)buf[o] & 0xC0) == 0x80)
+            o--;
+        memcpy(buf + o, "...", 3);
+        o += 3;
+    }
+    buf[o] = '\0';
+    return buf;
+}
+
+/* Scalar text of a node for messages (one line, at most ~80 characters). */
+#define SHOW_TEXT(t) lasr_value_show((t), show_buf_, sizeof show_buf_)
+#define SHOWN(n) SHOW_TEXT(scalar_text(n))
 
 /* A plain decimal number: optional sign, digits with one optional point, optional exponent. */
 static int parse_number(const yaml_node_t *n, double *out)
@@ -69,6 +98,26 @@ static int parse_number(const yaml_node_t *n, double *out)
         return 0;
     *out = v;
     return 1;
+}
+
+/* Why a number-looking scalar was refused, for the message: NaN, an infinity, or a
+ * decimal number beyond the double range (1e400).  "" otherwise. */
+static const char *nonfinite_hint(const yaml_node_t *n)
+{
+    if (n->type != YAML_SCALAR_NODE)
+        return "";
+    const char *p = scalar_text(n);
+    if (*p == '+' || *p == '-')
+        p++;
+    if (*p == '.')
+        p++;
+    if (strncasecmp(p, "nan", 3) == 0 || strncasecmp(p, "inf", 3) == 0)
+        return " (NaN and infinities are not accepted)";
+    char *end;
+    double v = strtod(scalar_text(n), &end);
+    if (*end == '\0' && end != scalar_text(n) && !isfinite(v))
+        return " (beyond the range of a double: not a finite number)";
+    return "";
 }
 
 static const char *describe_node(const yaml_node_t *n)
@@ -115,12 +164,16 @@ static int in_choices(const char *choices, const char *s)
     return 0;
 }
 
+/* "-" marks a dimensionless key: no unit to print. */
+#define HAS_UNIT(def) (*(def)->unit && strcmp((def)->unit, "-") != 0)
+
 #define CHECK_BOUNDS(val, what)                                                               \
     do {                                                                                      \
         double lim_;                                                                          \
         const char *bp_ = bounds_problem(def, (val), &lim_);                                  \
         if (bp_)                                                                              \
-            FAIL("%s %g %s %g%s%s", what, (val), bp_, lim_, *def->unit ? " " : "", def->unit); \
+            FAIL("%s %g %s %g%s%s", what, (val), bp_, lim_, HAS_UNIT(def) ? " " : "",      \
+                 HAS_UNIT(def) ? def->unit : "");                                              \
     } while (0)
 
 static int parse_history(lasr_ctx *ctx, const lasr_key_def *def, yaml_document_t *doc,
@@ -132,8 +185,8 @@ static int parse_history(lasr_ctx *ctx, const lasr_key_def *def, yaml_document_t
     if (node->type == YAML_SCALAR_NODE) {
         if (!parse_number(node, &x))
             FAIL("expected a number, a table [[t_days, value], ...] or a map {mean, amplitude, "
-                 "period_days, phase_days}; got '%s'",
-                 scalar_text(node));
+                 "period_days, phase_days}; got '%s'%s",
+                 SHOWN(node), nonfinite_hint(node));
         h->kind = LASR_HIST_CONST;
         h->value = x;
         CHECK_BOUNDS(x, "value");
@@ -189,10 +242,10 @@ static int parse_history(lasr_ctx *ctx, const lasr_key_def *def, yaml_document_t
                           : strcmp(name, "phase_days") == 0  ? &h->phase_days
                                                              : NULL;
             if (!dst)
-                FAIL("unknown sinusoid key '%s' (expected mean, amplitude, period_days, phase_days)", name);
+                FAIL("unknown sinusoid key '%s' (expected mean, amplitude, period_days, phase_days)", SHOW_TEXT(name));
             node = v;
             if (!parse_number(v, dst))
-                FAIL("sinusoid %s must be a number", name);
+                FAIL("sinusoid %s must be a number", SHOW_TEXT(name));
             if (dst == &h->mean)
                 have_mean = 1;
             node = save;
@@ -218,19 +271,20 @@ int lasr_value_parse(lasr_ctx *ctx, const lasr_key_def *def, yaml_document_t *do
     switch (def->type) {
     case LASR_T_DOUBLE:
         if (!parse_number(node, &x))
-            FAIL("expected a number%s%s, got %s%s%s%s", *def->unit ? " in " : "", def->unit,
+            FAIL("expected a number%s%s, got %s%s%s%s%s", HAS_UNIT(def) ? " in " : "",
+                 HAS_UNIT(def) ? def->unit : "",
                  describe_node(node), node->type == YAML_SCALAR_NODE ? " '" : "",
-                 node->type == YAML_SCALAR_NODE ? scalar_text(node) : "",
-                 node->type == YAML_SCALAR_NODE ? "'" : "");
+                 node->type == YAML_SCALAR_NODE ? SHOWN(node) : "",
+                 node->type == YAML_SCALAR_NODE ? "'" : "", nonfinite_hint(node));
         CHECK_BOUNDS(x, "value");
         out->num = x;
         return LASR_OK;
     case LASR_T_INT: {
         if (!parse_number(node, &x) || x != floor(x) || strpbrk(scalar_text(node), ".eE"))
-            FAIL("expected a whole number, got %s%s%s%s", describe_node(node),
+            FAIL("expected a whole number, got %s%s%s%s%s", describe_node(node),
                  node->type == YAML_SCALAR_NODE ? " '" : "",
-                 node->type == YAML_SCALAR_NODE ? scalar_text(node) : "",
-                 node->type == YAML_SCALAR_NODE ? "'" : "");
+                 node->type == YAML_SCALAR_NODE ? SHOWN(node) : "",
+                 node->type == YAML_SCALAR_NODE ? "'" : "", nonfinite_hint(node));
         CHECK_BOUNDS(x, "value");
         out->i = (int64_t)x;
         return LASR_OK;
@@ -240,7 +294,7 @@ int lasr_value_parse(lasr_ctx *ctx, const lasr_key_def *def, yaml_document_t *do
             (strcmp(scalar_text(node), "true") != 0 && strcmp(scalar_text(node), "false") != 0))
             FAIL("expected true or false, got %s%s%s%s", describe_node(node),
                  node->type == YAML_SCALAR_NODE ? " '" : "",
-                 node->type == YAML_SCALAR_NODE ? scalar_text(node) : "",
+                 node->type == YAML_SCALAR_NODE ? SHOWN(node) : "",
                  node->type == YAML_SCALAR_NODE ? "'" : "");
         out->b = strcmp(scalar_text(node), "true") == 0;
         return LASR_OK;
@@ -248,7 +302,7 @@ int lasr_value_parse(lasr_ctx *ctx, const lasr_key_def *def, yaml_document_t *do
         if (node->type != YAML_SCALAR_NODE || !in_choices(def->choices, scalar_text(node)))
             FAIL("expected one of %s, got %s%s%s%s", def->choices, describe_node(node),
                  node->type == YAML_SCALAR_NODE ? " '" : "",
-                 node->type == YAML_SCALAR_NODE ? scalar_text(node) : "",
+                 node->type == YAML_SCALAR_NODE ? SHOWN(node) : "",
                  node->type == YAML_SCALAR_NODE ? "'" : "");
         free(out->str);
         out->str = strdup(scalar_text(node));

@@ -1,0 +1,3 @@
+base: &b {shape: prism}
+specimen:
+  <<: *b

@@ -1,0 +1,3 @@
+specimen:
+  diameter_mm: &d 100
+  height_mm: *d

@@ -1,0 +1,2 @@
+specimen:
+  shape: "pr\e[31mism\nnext"

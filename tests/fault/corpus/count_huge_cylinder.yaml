@@ -1,0 +1,4 @@
+specimen:
+  shape: cylinder
+  diameter_mm: 3000
+  height_mm: 6000

@@ -1,0 +1,2 @@
+mesostructure:
+  max_attempts: 100000000000000000000

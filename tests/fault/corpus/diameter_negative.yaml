@@ -1,0 +1,3 @@
+specimen:
+  shape: cylinder
+  diameter_mm: -130

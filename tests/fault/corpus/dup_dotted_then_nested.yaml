@@ -1,0 +1,2 @@
+specimen.shape: cylinder
+specimen: {shape: prism}

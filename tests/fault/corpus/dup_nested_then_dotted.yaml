@@ -1,0 +1,3 @@
+specimen:
+  shape: prism
+specimen.shape: cylinder

@@ -1,0 +1,3 @@
+physics:
+  mechanics: none
+  mechanics: elastic

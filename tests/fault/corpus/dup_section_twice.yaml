@@ -1,0 +1,4 @@
+specimen:
+  shape: prism
+specimen:
+  size_mm: [100, 100, 100]

@@ -1,0 +1,2 @@
+mesostructure:
+  d_min_mm: -.inf

@@ -1,0 +1,1 @@
+{specimen: 1}: prism

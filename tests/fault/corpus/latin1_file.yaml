@@ -1,0 +1,5 @@
+specimen:
+  shape: prism
+# température élevée
+mesostructure:
+  seed: 2

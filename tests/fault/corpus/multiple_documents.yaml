@@ -1,0 +1,5 @@
+specimen:
+  shape: prism
+---
+specimen:
+  shape: cylinder

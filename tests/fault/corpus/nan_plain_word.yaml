@@ -1,0 +1,2 @@
+mesostructure:
+  fuller_exponent: nan

@@ -1,0 +1,2 @@
+specimen:
+  shape: "pr\qism"

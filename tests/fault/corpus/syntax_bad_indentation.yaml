@@ -1,0 +1,3 @@
+specimen:
+  shape: prism
+ size_mm: [100, 100, 100]

@@ -1,0 +1,4 @@
+specimen:
+  shape: 'prism
+mesostructure:
+  seed: 3

@@ -1,0 +1,2 @@
+specimen: !shape
+  shape: prism

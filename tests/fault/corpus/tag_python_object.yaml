@@ -1,0 +1,2 @@
+specimen:
+  shape: !!python/object:os.system prism

@@ -1,0 +1,2 @@
+mesostructure:
+  seed: !!str 5

@@ -1,0 +1,2 @@
+mesostructure:
+  seed: 1.5

@@ -1,0 +1,2 @@
+environment:
+  temperature_C: [[0, 20], [30]]

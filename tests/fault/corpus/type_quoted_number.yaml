@@ -1,0 +1,2 @@
+mesostructure:
+  d_max_mm: "12"

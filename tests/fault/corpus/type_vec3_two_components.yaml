@@ -1,0 +1,2 @@
+specimen:
+  size_mm: [100, 100]

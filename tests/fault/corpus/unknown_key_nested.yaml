@@ -1,0 +1,3 @@
+specimen:
+  shape: prism
+  colour: red

@@ -1,0 +1,2 @@
+mesostructure:
+  d_mni_mm: 4
