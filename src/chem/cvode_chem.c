@@ -302,6 +302,13 @@ static int jac_klu_cb(realtype tau, N_Vector y, N_Vector fy, SUNMatrix J, void *
 
 /* ---- life cycle ------------------------------------------------------------------ */
 
+/* CVODE's own messages are silenced: every failure comes back as a flag, which
+ * lasr_chem_advance reports by name (kernels and adapters print nothing). */
+static void silent_err(int code, const char *module, const char *function, char *msg, void *user)
+{
+    (void)code, (void)module, (void)function, (void)msg, (void)user;
+}
+
 static int cv_fail(lasr_ctx *ctx, const char *what, int flag, double t)
 {
     char *name = CVodeGetReturnFlagName(flag);
@@ -368,6 +375,7 @@ int lasr_chem_create(lasr_ctx *ctx, const lasr_chem_config *cfg, const lasr_env 
     }
     if ((flag = CVodeSVtolerances(c->cv, cfg->rtol, c->atolv)) < 0 ||
         (flag = CVodeSetUserData(c->cv, c)) < 0 ||
+        (flag = CVodeSetErrHandlerFn(c->cv, silent_err, NULL)) < 0 ||
         (flag = CVodeSetConstraints(c->cv, c->constr)) < 0 ||
         (flag = CVodeSetMaxNumSteps(c->cv, cfg->max_steps > 0 ? (long)cfg->max_steps : 100000)) < 0) {
         rc = cv_fail(ctx, "CVODE set-up", flag, 0.0);

@@ -154,14 +154,19 @@ int main(void)
         ordered &= sm[2].alpha[i] >= sm[1].alpha[i] && sm[2].M[i] >= sm[1].M[i];
     CHECK(ordered);
 
-    /* tiny δ (relaxation rate C_i0/δ² = 2e6 /day): locks onto the equilibrium */
+    /* tiny δ (relaxation rate C_i0/δ² = 2e6 /day): locks onto the equilibrium.  1000
+     * aggregates: with the max norm each completion (α only C¹ at s = 1) limits the step. */
+    enum { NTINY = 1000 };
+    double Dtiny[NTINY];
+    sizes(NTINY, Dtiny);
+    result tiny[2] = {{NTINY, Dtiny, sm[1].alpha, sm[1].M}, {NTINY, Dtiny, sm[2].alpha, sm[2].M}};
     p = p0;
     p.delta = 1e-4;
-    CHECK(run_case(ctx, "delta = 1e-4 mm", &p, &T38, &H1, 730, 7, 1, 1, &sm[1]) == 0);
+    CHECK(run_case(ctx, "delta = 1e-4 mm", &p, &T38, &H1, 730, 7, 1, 1, &tiny[0]) == 0);
     p.quasi_static = 1;
-    CHECK(run_case(ctx, "equilibrium imbibition", &p, &T38, &H1, 730, 7, 1, 1, &sm[2]) == 0);
+    CHECK(run_case(ctx, "equilibrium imbibition", &p, &T38, &H1, 730, 7, 1, 1, &tiny[1]) == 0);
     double dev = 0.0;
-    for (int64_t i = 0; i < NSMALL; i++)
+    for (int64_t i = 0; i < NTINY; i++)
         dev = fmax(dev, fabs(sm[1].M[i] - sm[2].M[i]) / fmax(sm[2].M[i], 1e-30));
     /* lag τ dM∞/dt with τ = 5e-7 d: far below the integration tolerance; 1e-4 */
     CHECK(dev < 1e-4);
