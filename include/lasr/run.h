@@ -34,6 +34,9 @@ int lasr_study_chemistry(lasr_ctx *ctx, const lasr_scenario *s, const char *outd
 /* Build the geometry configuration of a scenario (src/couple/scene.c). */
 struct lasr_geom_config;
 void lasr_scene_geom_config(const lasr_scenario *s, struct lasr_geom_config *cfg);
+/* Newton options from solver.newton_* (src/couple/scene.c). */
+struct lasr_newton_opts;
+void lasr_scene_newton_opts(const lasr_scenario *s, struct lasr_newton_opts *o);
 /* Generate (or read, mesostructure.source) the mesh of a scenario (src/couple/scene.c). */
 struct lasr_mesh;
 int lasr_scene_mesh(lasr_ctx *ctx, const lasr_scenario *s, lasr_timings *t,

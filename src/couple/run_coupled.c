@@ -133,7 +133,7 @@ static int setup_mechanics(lasr_ctx *ctx, const lasr_scenario *s, coupled *c)
     c->law.ops = &lasr_facet_law_elastic;
     c->law.params = &c->elastic;
     lasr_newton_opts o;
-    lasr_newton_opts_default(&o);
+    lasr_scene_newton_opts(s, &o);
     int kind = lasr_linsolve_kind_parse(lasr_scn_str(s, "solver.linear"));
     rc = lasr_newton_create(ctx, c->me, &c->law, (lasr_linsolve_kind)kind, &o, &c->nt);
     if (rc)

@@ -63,11 +63,7 @@ static int read_scene(lasr_ctx *ctx, const lasr_scenario *s, mech_scene *sc)
     if (kind < 0)
         return lasr_scn_key_error(ctx, s, "solver.linear", "unknown solver");
     sc->solver = (lasr_linsolve_kind)kind;
-    lasr_newton_opts_default(&sc->opts);
-    sc->opts.method = strcmp(lasr_scn_str(s, "solver.newton_method"), "full") == 0 ? LASR_NEWTON_FULL
-                                                                                   : LASR_NEWTON_MODIFIED;
-    sc->opts.max_iter = (int)lasr_scn_int(s, "solver.newton_max_iter");
-    sc->opts.rtol = lasr_scn_num(s, "solver.newton_rtol");
+    lasr_scene_newton_opts(s, &sc->opts);
     return LASR_OK;
 }
 

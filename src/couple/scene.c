@@ -3,6 +3,7 @@
  * pre-processor set (mesostructure.source, relative to the scenario file). */
 #include "lasr/run.h"
 #include "lasr/geom.h"
+#include "lasr/mech.h"
 
 #include <stdio.h>
 #include <string.h>
@@ -53,4 +54,13 @@ int lasr_scene_mesh(lasr_ctx *ctx, const lasr_scenario *s, lasr_timings *t, lasr
     lasr_geom_config cfg;
     lasr_scene_geom_config(s, &cfg);
     return lasr_mesh_generate(ctx, &cfg, t, out);
+}
+
+void lasr_scene_newton_opts(const lasr_scenario *s, lasr_newton_opts *o)
+{
+    lasr_newton_opts_default(o);
+    o->method = strcmp(lasr_scn_str(s, "solver.newton_method"), "full") == 0 ? LASR_NEWTON_FULL
+                                                                             : LASR_NEWTON_MODIFIED;
+    o->max_iter = (int)lasr_scn_int(s, "solver.newton_max_iter");
+    o->rtol = lasr_scn_num(s, "solver.newton_rtol");
 }

@@ -8,7 +8,10 @@
  *
  * Iteration k: solve K Δq_k = R_{k−1}, q += Δq_k, re-evaluate R_k = f_ext − f_int(q) (free DOFs).
  * Converged when  ‖R_k‖ ≤ max(rtol · ref, atol),  ref = max(‖R_0‖, ‖f_ext‖, ‖f_int at fixed
- * DOFs‖) (the force scale of the problem: applied loads or reactions), or when the energy
+ * DOFs‖, ‖A σ‖_facets) (the force scale of the problem: applied loads, reactions, or the
+ * facet forces themselves — a free specimen under eigenstrain has no load and no reaction,
+ * and its residual can only fall to the round-off of its self-equilibrated facet forces),
+ * or when the energy
  * norm of the correction |Δq_k·R_{k−1}| ≤ etol · |Δq_1·R_0| (the classic energy criterion,
  * which stops iterations whose residual stalls at round-off of large reactions).
  * FULL assembles the law's tangent and refactorizes every iteration; MODIFIED factorizes the
@@ -128,7 +131,8 @@ void lasr_newton_destroy(lasr_newton **np)
 
 /* Strains, tractions (and tangent if asked), f_int and the free residual at q. */
 static int evaluate(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const double *q,
-                    const double *eps0_N, int want_tangent, double *rnorm, double *reac_norm)
+                    const double *eps0_N, int want_tangent, double *rnorm, double *reac_norm,
+                    double *facet_norm)
 {
     lasr_mech_strains(nt->me, q, nt->eps[0], nt->eps[1], nt->eps[2]);
     lasr_facet_batch b = {
@@ -150,6 +154,12 @@ static int evaluate(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const dou
     if (st > 0)
         return st; /* recoverable: the caller may cut the step */
     lasr_mech_internal_force(nt->me, nt->sig[0], nt->sig[1], nt->sig[2], nt->fint);
+    double f2 = 0;
+    for (int64_t f = 0; f < nt->nf; f++) {
+        double a = nt->m->facet_area[f];
+        f2 += a * a * (nt->sig[0][f] * nt->sig[0][f] + nt->sig[1][f] * nt->sig[1][f] + nt->sig[2][f] * nt->sig[2][f]);
+    }
+    *facet_norm = sqrt(f2);
     const double *fe = lasr_bc_force(bc);
     double r2 = 0, c2 = 0;
     for (int64_t d = 0; d < nt->ndof; d++) {
@@ -237,11 +247,11 @@ int lasr_newton_solve(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const d
             fext += fe[d] * fe[d];
     fext = sqrt(fext);
 
-    double r, reac;
-    if ((st = evaluate(ctx, nt, bc, q, eps0_N, full, &r, &reac)))
+    double r, reac, ffac;
+    if ((st = evaluate(ctx, nt, bc, q, eps0_N, full, &r, &reac, &ffac)))
         return st;
     const double r0 = r;
-    double ref = fmax(r0, fmax(fext, reac));
+    double ref = fmax(fmax(r0, ffac), fmax(fext, reac));
     double e1 = 0;
     int k = 0;
     int conv = r <= fmax(nt->o.rtol * ref, nt->o.atol);
@@ -270,9 +280,9 @@ int lasr_newton_solve(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const d
         e = fabs(e);
         if (k == 1)
             e1 = e;
-        if ((st = evaluate(ctx, nt, bc, q, eps0_N, full, &r, &reac)))
+        if ((st = evaluate(ctx, nt, bc, q, eps0_N, full, &r, &reac, &ffac)))
             return st;
-        ref = fmax(r0, fmax(fext, reac));
+        ref = fmax(fmax(r0, ffac), fmax(fext, reac));
         conv = r <= fmax(nt->o.rtol * ref, nt->o.atol) || (k > 1 && e <= nt->o.etol * e1);
     }
     nt->st.iterations += k;

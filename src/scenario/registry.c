@@ -13,13 +13,14 @@ extern const lasr_key_def lasr_keys_couple[];
 extern const lasr_key_def lasr_keys_facet_cusatis2011[];
 int lasr_validate_chem(lasr_ctx *ctx, const lasr_scenario *s);
 int lasr_validate_geometry(lasr_ctx *ctx, const lasr_scenario *s);
+int lasr_validate_mech(lasr_ctx *ctx, const lasr_scenario *s);
 
 static const lasr_key_table tables[] = {
     {"run", lasr_keys_run, NULL},
     {"specimen", lasr_keys_specimen, NULL},
     {"mesostructure", lasr_keys_mesostructure, lasr_validate_geometry},
     {"environment, alkali and chemistry solver", lasr_keys_chem, NULL},
-    {"material, loading and mechanics solver", lasr_keys_mech, NULL},
+    {"material, loading and mechanics solver", lasr_keys_mech, lasr_validate_mech},
     {"asr model alnaggar2013", lasr_keys_asr_alnaggar2013, lasr_validate_chem},
     {"chemo-mechanical coupling", lasr_keys_couple, NULL},
     {"facet law cusatis2011", lasr_keys_facet_cusatis2011, NULL},

@@ -60,6 +60,6 @@ check "summary.json present after --force" test -s "$T/done/summary.json"
 # --help lists only the commands that exist.
 "$LASR_BIN" --help > "$T/help"
 for c in run check mesh study describe; do check "--help lists $c" grep -q "lasr $c" "$T/help"; done
-check "--help does not list sweep yet" test "$(grep -c 'lasr sweep' "$T/help")" -eq 0
+check "--help lists sweep" grep -q "lasr sweep" "$T/help"
 "$LASR_BIN" --version | grep -qE '^lasr [0-9]+\.[0-9]+\.[0-9]+$'; check "--version" test $? -eq 0
 finish

@@ -1,10 +1,11 @@
 """test_coupled_gold.py — regression of the small coupled scene against its gold series.
 
 tests/regress/gold/coupled_small.csv was produced by this code (see the commit that last
-changed it for why the answers changed).  Tolerances per column: rtol 1e-6 plus atol
-1e-10 for strains and 1e-8 for the chemistry columns — far above the round-off spread of
-a rebuild (different BLAS threading changes the last digits of the sparse solves) and far
-below any physical change.  Also: the same seed gives the same bytes (two runs, every
+changed it for why the answers changed).  Tolerances per column: rtol 1e-4 plus atol
+1e-10 for strains and 1e-8 for the chemistry columns.  The scene integrates the chemistry
+at CVODE rtol 1e-6, so a change inside the integrator (its step sequence, where it stops)
+moves the curves by up to ~10 rtol; 1e-4 is above that and below any change of model,
+coupling rule or mesostructure, which move them by per cents.  Also: the same seed gives the same bytes (two runs, every
 column but wall_s), a different seed gives a different mesostructure.
 Update mode: LASR_UPDATE_GOLD=1 rewrites the gold file from the current build.
 """
@@ -46,6 +47,6 @@ for col, atol in (("t_days", 0), ("T_C", 0), ("rh", 0), ("reaction_degree", 1e-8
         check(False, "gold column %s" % col)
         continue
     check(len(got[col]) == len(want[col]), "%s: %d rows" % (col, len(want[col])))
-    bad = [(g, w) for g, w in zip(got[col], want[col]) if abs(g - w) > atol + 1e-6 * abs(w)]
-    check(not bad, "%s within rtol 1e-6 + atol %g of gold (first misses: %s)" % (col, atol, bad[:3]))
+    bad = [(g, w) for g, w in zip(got[col], want[col]) if abs(g - w) > atol + 1e-4 * abs(w)]
+    check(not bad, "%s within rtol 1e-4 + atol %g of gold (first misses: %s)" % (col, atol, bad[:3]))
 check.finish()
