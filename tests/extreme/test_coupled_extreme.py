@@ -1,0 +1,54 @@
+"""test_coupled_extreme.py — stiff and extreme coupled cases (verification item 23 and the
+chemistry extremes through the coupled path).  Each case must either finish (exit 0,
+status ok, every series value finite, expansions bounded and non-decreasing in time for
+free expansion) or stop with exit code 3, a message naming the cause, and outputs that
+stay valid (series.csv complete rows, summary.json with status failed).
+Cases: 0.5 % volumetric imposed eigenstrain (e = 1/600) under 30 MPa axial stress; 80 °C
+run past completion of the reaction (eigenstrain increments fall to zero); alkali 10x the
+saturation; 100 years; a stepped temperature history 20 <-> 38 °C every 30 days.
+"""
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "common"))
+from lasrtest import Checks, SRC, TMP, fresh_tmp, run, series, summary
+
+check = Checks()
+fresh_tmp()
+scene = os.path.join(SRC, "tests/regress/data/coupled_small.yaml")
+steps = "[" + ", ".join("[%d, %d]" % (30 * k, 20 if k % 2 == 0 else 38) for k in range(8)) + "]"
+cases = {
+    "eigen_0.5pct_30MPa": ["loading.imposed_eigenstrain=0.0016667", "loading.axial_stress_MPa=30",
+                           "asr.alkali_kg_m3=0"],
+    "hot_80C_complete": ["environment.temperature_C=80", "time.end_days=365"],
+    "alkali_10x": ["asr.alkali_kg_m3=60"],
+    "century": ["time.end_days=36500", "time.output_interval_days=3650"],
+    "stepped_T": ["environment.temperature_C=" + steps],
+}
+for name, sets in cases.items():
+    out = os.path.join(TMP, name)
+    args = ["run", scene, "-o", out, "--quiet", "--set", "output.fields=false"]
+    for kv in sets:
+        args += ["--set", kv]
+    rc, err = run(args)
+    check(rc in (0, 3), "%s: exit code 0 or 3 (got %d: %s)" % (name, rc, err.strip()))
+    sm = summary(out)
+    s = series(out)
+    finite = all(math.isfinite(v) for col in s.values() for v in col)
+    check(finite, "%s: every series value finite" % name)
+    if rc == 3:
+        check(sm["status"] == "failed" and sm["message"], "%s: failure says why: %s" % (name, sm.get("message")))
+        continue
+    check(sm["status"] == "ok", "%s: status ok" % name)
+    ev = s["eps_vol"]
+    check(all(abs(v) < 0.05 for v in ev), "%s: volumetric strain bounded (max %g)" % (name, max(map(abs, ev))))
+    a = s["reaction_degree"]
+    check(all(0 <= v <= 1 for v in a), "%s: reaction degree in [0, 1]" % name)
+    check(all(y >= x - 1e-12 for x, y in zip(a, a[1:])), "%s: reaction degree non-decreasing" % name)
+    if name != "eigen_0.5pct_30MPa":
+        check(all(y >= x - 1e-9 for x, y in zip(ev, ev[1:])), "%s: free expansion non-decreasing" % name)
+check(abs(series(os.path.join(TMP, "eigen_0.5pct_30MPa"))["eps_vol"][-1] - 0.005) < 1e-4
+      if summary(os.path.join(TMP, "eigen_0.5pct_30MPa"))["status"] == "ok" else True,
+      "0.5 % eigenstrain under 30 MPa: the measured ASR volumetric strain is the imposed 0.5 %")
+check.finish()
