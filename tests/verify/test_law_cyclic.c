@@ -99,19 +99,8 @@ static void cyclic_tension(void)
     lasr_facet_cusatis_strength(&p, ell, &st, &Ht);
     /* waypoints in units of ε_t on a grid of ε_t/100 (per = 100 per ε_t of travel) */
     const double pts[] = {0, 3, 1, 6, 0, 10, -2, 12};
-    double wp[8][3];
-    for (int i = 0; i < 8; i++)
-        wp[i][0] = pts[i] * et, wp[i][1] = 0, wp[i][2] = 0;
-    /* equal steps: each segment gets 100 steps per ε_t of length */
-    memset(&S, 0, sizeof S);
-    static series acc;
-    memset(&acc, 0, sizeof acc);
-    /* run segment by segment with a step count proportional to its length */
-    double h_wp[2][3];
-    (void)h_wp;
-    int per_unit = 100;
-    /* concatenate: emulate by a single run with uniform per-segment steps after
-     * subdividing the waypoints into unit-length pieces */
+    const int per_unit = 100;
+    /* the waypoints subdivided into pieces of length ε_t, 100 steps each */
     double fine[64][3];
     int nf = 0;
     fine[nf][0] = 0, fine[nf][1] = 0, fine[nf][2] = 0, nf++;
@@ -124,7 +113,6 @@ static void cyclic_tension(void)
         }
     }
     run(&p, ell, nf, (const double(*)[3])fine, per_unit);
-    (void)wp;
     check_tally_monotone("cyclic tension");
     int env_bad = 0, slope_bad = 0, unload_diss_bad = 0, sign_bad = 0, comp_bad = 0;
     double ext_min = 0;
@@ -152,6 +140,19 @@ static void cyclic_tension(void)
         }
         ext_min = fmin(ext_min, S.Dext[i] - S.Dext[i - 1]);
     }
+    /* Re-opening after closure (last segment −2 → 12 ε_t, 1400 steps): elastic from the
+     * origin with E0 (choice 1) until the damaged boundary σ_bt(ε_N,max = 10 ε_t). */
+    int reopen_bad = 0, n_reopen = 0;
+    for (int i = S.n - 1400; i < S.n; i++) {
+        double x = S.eNmax[i] - st / p.E0, env = st * exp(-Ht * (x > 0 ? x : 0) / st);
+        if (S.eN[i] > 0 && p.E0 * S.eN[i] < env * (1 - 1e-9)) {
+            n_reopen++;
+            if (fabs(S.sN[i] - p.E0 * S.eN[i]) > tol_s)
+                reopen_bad++;
+        }
+    }
+    CHECK(n_reopen > 0);
+    CHECK(reopen_bad == 0);
     CHECK(env_bad == 0);
     CHECK(sign_bad == 0);
     CHECK(slope_bad == 0);
