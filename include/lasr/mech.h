@@ -70,13 +70,19 @@ void lasr_bc_destroy(lasr_bc **bc);
 int lasr_bc_fix(lasr_ctx *ctx, lasr_bc *bc, int64_t dof, double value);
 /* Add an external nodal force/moment (N, N·mm) to f_ext[dof]. */
 int lasr_bc_add_force(lasr_ctx *ctx, lasr_bc *bc, int64_t dof, double f);
-/* Remove every constraint and load. */
+/* A linear spring of stiffness k (N/mm) on the translation of `particle` along the unit
+ * direction n (normalised here), grounded at zero displacement: it adds the force
+ * −k (n·u) n and the stiffness k n nᵀ (a passive restraint such as a steel ring). */
+int lasr_bc_add_spring(lasr_ctx *ctx, lasr_bc *bc, int64_t particle, const double n[3], double k);
+int64_t lasr_bc_n_springs(const lasr_bc *bc);
+void lasr_bc_spring(const lasr_bc *bc, int64_t i, int64_t *particle, double n[3], double *k);
+/* Remove every constraint, spring and load. */
 void lasr_bc_clear(lasr_bc *bc);
 int lasr_bc_is_fixed(const lasr_bc *bc, int64_t dof);
 double lasr_bc_value(const lasr_bc *bc, int64_t dof);
 int64_t lasr_bc_n_fixed(const lasr_bc *bc);
 const double *lasr_bc_force(const lasr_bc *bc); /* f_ext [ndof] */
-/* Incremented whenever the SET of fixed DOFs changes (not when values change). */
+/* Incremented whenever the SET of fixed DOFs or the springs change (not when values change). */
 int64_t lasr_bc_version(const lasr_bc *bc);
 
 /* Platen on face `face` (one LASR_SURF_* bit of a plane face: XMIN..ZMAX): the nodes

@@ -35,9 +35,10 @@ static runner_fn pick_runner(lasr_ctx *ctx, const lasr_scenario *s, int study)
         return NULL;
     }
     if (chem) {
-        if (lasr_scn_num(s, "loading.ring_thickness_mm") > 0.0) {
+        if (lasr_scn_num(s, "loading.ring_thickness_mm") > 0.0 &&
+            strcmp(lasr_scn_str(s, "specimen.shape"), "cylinder") != 0) {
             lasr_scn_key_error(ctx, s, "loading.ring_thickness_mm",
-                               "passive restraint by a steel ring is not implemented yet (0 = none)");
+                               "a restraining ring needs specimen.shape: cylinder");
             return NULL;
         }
         return study ? lasr_study_coupled : lasr_run_coupled;

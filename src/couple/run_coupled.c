@@ -18,8 +18,9 @@
  * Expansion is measured as in the laboratory (lasr_mech_specimen_strain: relative
  * displacement of end and side faces) relative to the loaded state at t = 0, so the
  * instantaneous elastic strain of a sustained load is not counted as ASR expansion.
- * Loads: free (only the six rigid-body modes removed) or a sustained axial compressive
- * stress (pressure on the top face, sliding support of the bottom face).
+ * Loads: free (only the six rigid-body modes removed), a sustained axial compressive
+ * stress (pressure on the top face, sliding support of the bottom face), and passive
+ * lateral restraint of a cylinder by a steel ring (radial springs on the mantle, add_ring).
  * Mechanics feeds nothing back into the chemistry in this model (Alnaggar et al. 2013
  * as implemented here): the gel swells the same whatever the confinement.
  */
@@ -122,6 +123,34 @@ static int setup_chemistry(lasr_ctx *ctx, const lasr_scenario *s, lasr_timings *
     return lasr_chem_create(ctx, &c->sc.cfg, c->sc.env, n, c->sc.D, &c->chem);
 }
 
+/* Passive lateral restraint by a thin steel ring around a cylinder (Multon & Toutlemonde
+ * 2006): hoop stress σ_θ = E_s u_r / R in a ring of thickness t gives the contact pressure
+ * p = σ_θ t / R = (E_s t / R²) u_r, a radial foundation of stiffness E_s t / R² per unit
+ * of mantle area.  Each mantle node gets a radial spring of that stiffness times its share
+ * of the area 2πRH (the nodes of the two end circles half a share: the mantle rings are
+ * evenly spaced, boundary.c). */
+static int add_ring(lasr_ctx *ctx, lasr_bc *bc, const lasr_mesh *m, double t, double Es)
+{
+    const double R = 0.5 * m->specimen.diameter, H = m->specimen.height;
+    double wsum = 0.0;
+    for (int64_t i = 0; i < m->n_particles; i++)
+        if (m->surface[i] & LASR_SURF_LATERAL)
+            wsum += (m->surface[i] & (LASR_SURF_ZMIN | LASR_SURF_ZMAX)) ? 0.5 : 1.0;
+    if (!(wsum > 0.0))
+        return lasr_error(ctx, LASR_ERR_INPUT, "loading.ring_thickness_mm: the mesh has no mantle nodes");
+    const double k_area = Es * t / (R * R), area = 2.0 * M_PI * R * H;
+    for (int64_t i = 0; i < m->n_particles; i++) {
+        if (!(m->surface[i] & LASR_SURF_LATERAL))
+            continue;
+        double w = (m->surface[i] & (LASR_SURF_ZMIN | LASR_SURF_ZMAX)) ? 0.5 : 1.0;
+        double n[3] = {m->x[3 * i] - R, m->x[3 * i + 1] - R, 0.0};
+        int rc = lasr_bc_add_spring(ctx, bc, i, n, k_area * area * w / wsum);
+        if (rc)
+            return rc;
+    }
+    return LASR_OK;
+}
+
 static int setup_mechanics(lasr_ctx *ctx, const lasr_scenario *s, coupled *c)
 {
     const lasr_mesh *m = c->mesh;
@@ -150,6 +179,9 @@ static int setup_mechanics(lasr_ctx *ctx, const lasr_scenario *s, coupled *c)
         if ((rc = lasr_bc_pressure(ctx, c->bc, m, LASR_SURF_ZMAX, sigma, &area)))
             return rc;
     }
+    double ring_t = lasr_scn_num(s, "loading.ring_thickness_mm");
+    if (ring_t > 0.0 && (rc = add_ring(ctx, c->bc, m, ring_t, lasr_scn_num(s, "loading.ring_E_MPa"))))
+        return rc;
     if ((rc = lasr_bc_remove_rigid_modes(ctx, c->bc, m, NULL)))
         return rc;
     int64_t np = m->n_particles, nf = m->n_facets;
@@ -339,22 +371,19 @@ int lasr_run_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir, 
         out_open = rc == LASR_OK;
         t_out += lasr_wtime() - tc - t_chem;
     }
-    /* The loaded state at t = 0: the reference of the expansion measurement. */
+    /* The loaded state at t = 0: the reference of the expansion measurement.  An imposed
+     * eigenstrain (verification scenes) acts from the first step on, like the gel. */
     if (rc == LASR_OK) {
+        double imposed = c.imposed;
+        c.imposed = 0.0;
         update_eigenstrain(&c);
+        c.imposed = imposed;
         rc = equilibrate(ctx, &c, (int)lasr_scn_int(s, "coupling.max_substeps"), 0.0, NULL);
     }
     if (rc == LASR_OK)
         rc = lasr_mech_specimen_strain(ctx, c.mesh, c.q, c.eps_ref);
-    if (rc == LASR_OK) {
-        /* an imposed eigenstrain is part of what is measured: exclude only the load */
-        if (c.imposed != 0.0) {
-            c.eps_ref[0] -= c.imposed;
-            c.eps_ref[1] -= c.imposed;
-            c.eps_ref[2] -= 3.0 * c.imposed;
-        }
+    if (rc == LASR_OK)
         rc = add_row(ctx, &c, csv, 0.0, lasr_wtime() - wall0);
-    }
     if (rc == LASR_OK) {
         const double *sg[3] = {lasr_newton_traction(c.nt, 0), lasr_newton_traction(c.nt, 1), lasr_newton_traction(c.nt, 2)};
         rc = lasr_couple_output_step(ctx, &out, 0.0, c.q, c.alpha, c.water, c.eps0, sg[0], sg[1], sg[2]);

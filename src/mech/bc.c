@@ -25,6 +25,9 @@ struct lasr_bc {
     double *force;    /* [ndof] f_ext */
     int64_t n_fixed;
     int64_t version;
+    int64_t n_springs, cap_springs;
+    int64_t *spring_particle; /* [n_springs] */
+    double *spring_kn;        /* [4 n_springs]: k, then the unit direction n */
 };
 
 int lasr_bc_create(lasr_ctx *ctx, int64_t ndof, lasr_bc **out)
@@ -53,6 +56,8 @@ void lasr_bc_destroy(lasr_bc **bp)
     free((*bp)->fixed);
     free((*bp)->value);
     free((*bp)->force);
+    free((*bp)->spring_particle);
+    free((*bp)->spring_kn);
     free(*bp);
     *bp = NULL;
 }
@@ -91,7 +96,47 @@ void lasr_bc_clear(lasr_bc *bc)
     memset(bc->value, 0, (size_t)bc->ndof * sizeof *bc->value);
     memset(bc->force, 0, (size_t)bc->ndof * sizeof *bc->force);
     bc->n_fixed = 0;
+    bc->n_springs = 0;
     bc->version++;
+}
+
+int lasr_bc_add_spring(lasr_ctx *ctx, lasr_bc *bc, int64_t particle, const double n[3], double k)
+{
+    double len = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    if (particle < 0 || 6 * particle + 5 >= bc->ndof)
+        return lasr_error(ctx, LASR_ERR_INPUT, "springs: particle %lld out of range", (long long)particle);
+    if (!(k >= 0) || !isfinite(k) || !(len > 0) || !isfinite(len))
+        return lasr_error(ctx, LASR_ERR_INPUT, "springs: stiffness %g or direction of particle %lld invalid",
+                          k, (long long)particle);
+    if (bc->n_springs == bc->cap_springs) {
+        int64_t cap = bc->cap_springs ? 2 * bc->cap_springs : 64;
+        int64_t *p = realloc(bc->spring_particle, (size_t)cap * sizeof *p);
+        if (p)
+            bc->spring_particle = p;
+        double *kn = realloc(bc->spring_kn, (size_t)(4 * cap) * sizeof *kn);
+        if (kn)
+            bc->spring_kn = kn;
+        if (!p || !kn)
+            return lasr_error(ctx, LASR_ERR_NOMEM, "springs: out of memory");
+        bc->cap_springs = cap;
+    }
+    int64_t i = bc->n_springs++;
+    bc->spring_particle[i] = particle;
+    bc->spring_kn[4 * i] = k;
+    for (int a = 0; a < 3; a++)
+        bc->spring_kn[4 * i + 1 + a] = n[a] / len;
+    bc->version++;
+    return LASR_OK;
+}
+
+int64_t lasr_bc_n_springs(const lasr_bc *bc) { return bc->n_springs; }
+
+void lasr_bc_spring(const lasr_bc *bc, int64_t i, int64_t *particle, double n[3], double *k)
+{
+    *particle = bc->spring_particle[i];
+    *k = bc->spring_kn[4 * i];
+    for (int a = 0; a < 3; a++)
+        n[a] = bc->spring_kn[4 * i + 1 + a];
 }
 
 int lasr_bc_is_fixed(const lasr_bc *bc, int64_t dof) { return bc->fixed[dof]; }

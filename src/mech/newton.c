@@ -14,6 +14,8 @@
  * or when the energy
  * norm of the correction |Δq_k·R_{k−1}| ≤ etol · |Δq_1·R_0| (the classic energy criterion,
  * which stops iterations whose residual stalls at round-off of large reactions).
+ * Grounded springs of the boundary conditions (passive restraint) add k (n·u) n to f_int
+ * and k n nᵀ to the particle's diagonal block.
  * FULL assembles the law's tangent and refactorizes every iteration; MODIFIED factorizes the
  * elastic stiffness once and keeps the factorization across iterations and calls until the
  * set of fixed DOFs changes.  For the elastic law both converge after one iteration.
@@ -130,6 +132,52 @@ void lasr_newton_destroy(lasr_newton **np)
 }
 
 /* Strains, tractions (and tangent if asked), f_int and the free residual at q. */
+/* Grounded springs (passive restraint): f_int += k (n·u_p) n on the translations of p. */
+static void add_spring_forces(const lasr_bc *bc, const double *q, double *fint)
+{
+    for (int64_t i = 0; i < lasr_bc_n_springs(bc); i++) {
+        int64_t p;
+        double n[3], k;
+        lasr_bc_spring(bc, i, &p, n, &k);
+        const double *u = q + 6 * p;
+        double un = k * (n[0] * u[0] + n[1] * u[1] + n[2] * u[2]);
+        for (int a = 0; a < 3; a++)
+            fint[6 * p + a] += un * n[a];
+    }
+}
+
+/* Position of entry (row, col) in the CSC pattern (rows sorted per column), or -1. */
+static int64_t csc_find(const lasr_csc *K, int64_t row, int64_t col)
+{
+    int64_t lo = K->colptr[col], hi = K->colptr[col + 1] - 1;
+    while (lo <= hi) {
+        int64_t mid = lo + (hi - lo) / 2;
+        if (K->rowind[mid] == row)
+            return mid;
+        if (K->rowind[mid] < row)
+            lo = mid + 1;
+        else
+            hi = mid - 1;
+    }
+    return -1;
+}
+
+/* Spring stiffness k n nᵀ into the particle's diagonal block (always in the pattern). */
+static void add_spring_stiffness(const lasr_bc *bc, lasr_csc *K)
+{
+    for (int64_t i = 0; i < lasr_bc_n_springs(bc); i++) {
+        int64_t p;
+        double n[3], k;
+        lasr_bc_spring(bc, i, &p, n, &k);
+        for (int a = 0; a < 3; a++)
+            for (int b = 0; b < 3; b++) {
+                int64_t at = csc_find(K, 6 * p + a, 6 * p + b);
+                if (at >= 0)
+                    K->val[at] += k * n[a] * n[b];
+            }
+    }
+}
+
 static int evaluate(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const double *q,
                     const double *eps0_N, int want_tangent, double *rnorm, double *reac_norm,
                     double *facet_norm)
@@ -154,6 +202,7 @@ static int evaluate(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const dou
     if (st > 0)
         return st; /* recoverable: the caller may cut the step */
     lasr_mech_internal_force(nt->me, nt->sig[0], nt->sig[1], nt->sig[2], nt->fint);
+    add_spring_forces(bc, q, nt->fint);
     double f2 = 0;
     for (int64_t f = 0; f < nt->nf; f++) {
         double a = nt->m->facet_area[f];
@@ -190,6 +239,7 @@ static int factorize(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, int use_
         nt->law.ops->elastic_moduli(nt->law.params, &EN, &ET);
         lasr_mech_assemble(nt->me, NULL, EN, ET, nt->K.val);
     }
+    add_spring_stiffness(bc, &nt->K);
     for (int64_t c = 0; c < nt->ndof; c++) {
         const int fc = lasr_bc_is_fixed(bc, c);
         for (int64_t p = nt->K.colptr[c]; p < nt->K.colptr[c + 1]; p++) {

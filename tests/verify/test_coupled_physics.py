@@ -1,8 +1,9 @@
 """test_coupled_physics.py — the coupled ASR loop (lasr run, elastic facets + chemistry).
 
 1. Verification item 10 through the whole coupled path: no gel (alkali 0, below the
-   threshold) and a uniform imposed eigenstrain e: the free specimen's measured strains
-   are e (axial, lateral) and 3e (volumetric) in every row, and every facet traction
+   threshold) and a uniform imposed eigenstrain e (acting from the first step on, like
+   the gel): the free specimen's measured strains are 0 at t = 0 and then e (axial,
+   lateral) and 3e (volumetric) in every row, and every facet traction
    vanishes (tolerance: solver residual, 1e-8 relative to E0 e).
 2. Monotone physics: more alkali, or a higher temperature, never expands less
    (final volumetric expansion strictly increasing over three values each).
@@ -13,6 +14,14 @@
    reduction of axial expansion under load, item 27, needs cracking: the full facet law.)
 4. The XDMF time series (result.xdmf: particles, result_facets.xdmf: facets) loads with
    meshio's TimeSeriesReader with one step per output row and the named fields.
+6. Passive restraint by a steel ring (thickness t, modulus E_s) around a cylinder with no gel
+   and a uniform imposed eigenstrain e: a long elastic cylinder under the ring pressure
+   p = (E_s t/R^2) u_r has eps_r = e / (1 + (1 - nu) E_s t / (R E)) and
+   eps_z = e + 2 nu p / E.  With the LDPM moduli of these meshes, E = 0.63 E0 and
+   nu = 0.175 (tests/verify/test_mech_moduli.c measures 0.62-0.645 E0 and 0.171-0.178),
+   eps_r within 6 % (the moduli's spread and the discrete springs of the two end
+   circles); the axial excess eps_z - e, proportional to nu p / E and so more sensitive,
+   within 15 % (measured: about 10 % above the formula on this 80 x 120 mm mesh).
 5. Left out what is not needed: a chemistry-only scene reports no mesh or mechanics stage
    in summary.json timings; the coupled scene reports them.
 """
@@ -37,8 +46,9 @@ run(["run", scene, "-o", out, "--quiet", "--set", "asr.alkali_kg_m3=0",
 s = series(out)
 check(len(s["t_days"]) == 11, "11 output rows")
 for k, want in (("eps_axial", e), ("eps_lateral", e), ("eps_vol", 3 * e)):
-    err = max(abs(v - want) for v in s[k])
-    check(err < 1e-9 * abs(want) * 1e3, "%s = %g in every row (max error %.3g)" % (k, want, err))
+    err = max(abs(v - want) for v in s[k][1:])
+    check(err < 1e-9 * abs(want) * 1e3, "%s = %g in every row after t = 0 (max error %.3g)" % (k, want, err))
+    check(s[k][0] == 0.0, "%s = 0 at t = 0" % k)
 with h5py.File(os.path.join(out, "result.h5"), "r") as f:
     steps = sorted(f["steps"].keys())
     tmax = max(np.abs(f["steps"][k]["traction"][...]).max() for k in steps)
@@ -97,5 +107,22 @@ tk = sm["timings"]
 check({"placement", "delaunay", "tessellation", "chemistry", "factorization", "solve"} <= set(tk),
       "coupled timings list every stage: %s" % sorted(tk))
 check(not os.path.exists(os.path.join(chem_out, "result.h5")), "chemistry-only run writes no result.h5 mesh")
+
+# 6. ring restraint against the closed form
+ring = os.path.join(SRC, "tests/regress/data/ring_cylinder.yaml")
+E, nu, Es, R, e = 0.63 * 43748.0, 0.175, 200000.0, 40.0, 1e-3
+for t in (3.0, 10.0):
+    o = os.path.join(TMP, "ring%g" % t)
+    run(["run", ring, "-o", o, "--quiet", "--set", "loading.ring_thickness_mm=%g" % t], check, "ring %g mm" % t)
+    r = series(o)
+    er = e / (1 + (1 - nu) * Es * t / (R * E))
+    p = Es * t / R ** 2 * R * er
+    ez = e + 2 * nu * p / E
+    check(abs(r["eps_lateral"][-1] - er) < 0.06 * er, "ring %g mm: lateral %g ~ %g" % (t, r["eps_lateral"][-1], er))
+    check(abs(r["eps_axial"][-1] - ez) < 0.15 * (ez - e),
+          "ring %g mm: axial %g ~ %g (excess over e within 15 %%)" % (t, r["eps_axial"][-1], ez))
+rc, err = run(["run", scene, "-o", os.path.join(TMP, "ring_prism"), "--quiet", "--set", "loading.ring_thickness_mm=3"])
+check(rc == 2 and "needs specimen.shape: cylinder" in err, "a ring on a prism is refused: " + err.strip())
+check(not os.path.exists(os.path.join(TMP, "ring_prism")), "refused ring writes nothing")
 
 check.finish()
