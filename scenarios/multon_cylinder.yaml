@@ -1,6 +1,7 @@
 # Multon & Toutlemonde (2006) restraint cylinders: diameter 130 mm, height 240 mm, sealed at
 # 38 degC for 450 days with boosted alkali.  loading.axial_stress_MPa sets the sustained
-# axial compression (0, 10 or 20 MPa in the experiments): `--set loading.axial_stress_MPa=10`.
+# axial compression (0, 10 or 20 MPa in the experiments): `--set loading.axial_stress_MPa=10`;
+# the passive steel rings of the experiments (3 or 5 mm): `--set loading.ring_thickness_mm=3`.
 # With the elastic facet law the response superposes linearly; the reduction of axial
 # expansion under load needs the cracking facet law.
 physics:
