@@ -1,13 +1,24 @@
 /* auto.c — the rule behind solver.linear = auto.
  *
  * Measured on this machine (2 cores, OpenBLAS; tests/bench/bench_linsolve.c, table in
- * BENCHMARKS.md "Linear solvers (issue 3)"), SPD 6-DOF-per-node LDPM-like stiffness,
- * ≈ 96 non-zeros per row, both with METIS:
- *   RATIO_PLACEHOLDER
- * KLU is a left-looking LU without BLAS-3 kernels, so the gap grows with size.
+ * BENCHMARKS.md "Linear solvers (issue 3)"), SPD 6-DOF-per-node LDPM-like stiffness on
+ * the Delaunay edges of random points, ≈ 95 non-zeros per row, both with METIS,
+ * KLU time / CHOLMOD time:
+ *     nodes     factor   refactor   solve
+ *        20      0.25      0.3      ≈ 0.5    (all below 5 ms)
+ *       100      1.0       0.7      ≈ 0.7    (all below 20 ms)
+ *      1000     12        14        4
+ *     10000     73       135       69        (KLU 411 s vs 5.6 s; KLU ran with more
+ *                                              competing load, toolchain.md's idle-machine
+ *                                              KLU 169 s would give 30×)
+ * At 50 000 nodes KLU was not run (extrapolated from the growth 10³ → 10⁴: hours and
+ * > 10 GB); CHOLMOD factors it in 439 s here under a load of 10 on 2 cores
+ * (toolchain.md: 132 s on an idle machine).  KLU is a left-looking LU without BLAS-3
+ * kernels and stores L and U (2× the factor of a Cholesky), so the gap grows with size.
  * Rule:
  *   - structurally symmetric pattern (the stiffness, elastic, secant or a symmetric
- *     tangent) → cholmod, at every size (even at 20 nodes CHOLMOD is not slower);
+ *     tangent) → cholmod, at every size: KLU wins only below ≈ 100 nodes, where both
+ *     take milliseconds, so a size switch would buy nothing;
  *   - structurally nonsymmetric pattern → klu (CHOLMOD factors symmetric matrices
  *     only).
  * A numerically nonsymmetric matrix on a symmetric pattern cannot be told from the
