@@ -261,6 +261,43 @@ static void test_indefinite(lasr_ctx *ctx, lasr_linsolve_kind kind, lasr_linsolv
     free(x);
 }
 
+/* The Delaunay-edge variant of the generator (the benchmark's matrices): ≈ 95
+ * non-zeros per row is its purpose; both backends solve it to rounding. */
+static void test_delaunay(lasr_ctx *ctx)
+{
+    lasr_testmat_ldpm_cfg cfg = lasr_testmat_ldpm_default(400, 2);
+    cfg.delaunay = 1;
+    cfg.shift = 1e-4;
+    lasr_csc A;
+    int64_t ne = 0;
+    CHECK(lasr_testmat_ldpm(ctx, &cfg, &A, &ne) == LASR_OK);
+    const int64_t n = A.n;
+    /* Euler: a Delaunay tetrahedralization of N random points has ≈ 7.8 N edges in
+     * the interior limit (mean degree 15.5), fewer with a surface: between 5 N and 8 N. */
+    CHECK(ne > 5 * cfg.nodes && ne < 8 * cfg.nodes);
+    CHECK(A.colptr[n] == 36 * (cfg.nodes + 2 * ne));
+    double *xt = malloc(n * sizeof *xt), *b = malloc(n * sizeof *b), *x = malloc(n * sizeof *x);
+    random_vec(n, 4, xt);
+    lasr_csc_matvec(&A, xt, b);
+    for (int k = 0; k < 2; k++) {
+        lasr_linsolve *ls = make(ctx, k ? LASR_LINSOLVE_CHOLMOD : LASR_LINSOLVE_KLU,
+                                 LASR_LINSOLVE_ORDER_DEFAULT);
+        CHECK(lasr_linsolve_analyze(ctx, ls, &A) == LASR_OK);
+        CHECK(lasr_linsolve_factor(ctx, ls, &A) == LASR_OK);
+        CHECK(lasr_linsolve_solve(ctx, ls, b, x) == LASR_OK);
+        double c1 = 0;
+        CHECK(lasr_linsolve_condest(ctx, ls, &c1) == LASR_OK);
+        const lasr_linsolve_stats *st = lasr_linsolve_get_stats(ls);
+        CHECK(st->backward_error_last <= 100 * EPS); /* as in test_laplace */
+        CHECK(max_abs_diff(n, x, xt) / max_abs(n, xt) <= 10.0 * c1 * fmax(st->backward_error_last, EPS));
+        lasr_linsolve_destroy(&ls);
+    }
+    lasr_testmat_free(&A);
+    free(xt);
+    free(b);
+    free(x);
+}
+
 int main(void)
 {
     lasr_ctx *ctx = NULL;
@@ -283,6 +320,7 @@ int main(void)
     double xm = max_abs(n, xs[0]);
     for (int k = 1; k < 4; k++) CHECK(max_abs_diff(n, xs[k], xs[0]) / xm < 1e-8);
     for (int k = 0; k < 4; k++) free(xs[k]);
+    test_delaunay(ctx);
     lasr_ctx_destroy(&ctx);
     return lasr_test_finish();
 }
