@@ -71,7 +71,8 @@ void lasr_linsolve_set_rcond_min(lasr_linsolve *ls, double rcond_min);
  * against the factored matrix (a copy of A is kept for that, nnz doubles + indices) and
  * a value above `tol` returns LASR_ERR_NUMERIC; x is also checked to be finite.
  * Default tol 1e-9.  tol <= 0 switches the residual check (and the copy) off; the
- * finiteness check stays.  Call before analyze to avoid the copy altogether. */
+ * finiteness check stays.  Call before analyze: the copy is made by analyze, so
+ * switching the check back on after it takes effect at the next analyze. */
 void lasr_linsolve_set_check(lasr_linsolve *ls, double tol);
 /* Estimate of the 1-norm condition number ‖A‖₁‖A⁻¹‖₁ of the factored matrix
  * (Hager–Higham estimator: a few solves; a lower bound, usually within a factor 3).
