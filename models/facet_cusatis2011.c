@@ -356,7 +356,12 @@ static double fracture(const law_consts *c, double st, double Ht, double eN, dou
                        double *K)
 {
     const double a = c->alpha, E0 = c->E0;
-    const double e = sqrt(eN * eN + a * eT * eT); /* > 0 since eN > 0 */
+    double e = sqrt(eN * eN + a * eT * eT); /* > 0 since eN > 0, unless the squares underflow */
+    if (e < 1e-150) {
+        const double m = fmax(eN, sqrt(a) * eT);
+        const double u = eN / m, v = sqrt(a) * eT / m;
+        e = m * sqrt(u * u + v * v);
+    }
     const double sM_o = ho[LASR_CUSATIS_H_SIG_M], sL_o = ho[LASR_CUSATIS_H_SIG_L];
     const double eN_o = ho[LASR_CUSATIS_H_EPS_N];
     const double eM_o = ho[LASR_CUSATIS_H_EPS_M], eL_o = ho[LASR_CUSATIS_H_EPS_L];
@@ -417,7 +422,7 @@ static double fracture(const law_consts *c, double st, double Ht, double eN, dou
     double ds[3];
     if (reg == 0) {
         for (int j = 0; j < 3; j++)
-            ds[j] = E0 * g[j] / e; /* ∂ε/∂ε_j = g_j/ε */
+            ds[j] = E0 * (g[j] / e); /* ∂ε/∂ε_j = g_j/ε */
     } else {
         /* ds/dε_j = σ_bt [dlnσ_bt/dω ∂ω/∂ε_j + dlnσ_bt/dε_max ∂ε_max/∂ε_j] */
         const double dR = sinw * cosw * (1.0 - c->c4) / R;
@@ -425,14 +430,16 @@ static double fracture(const law_consts *c, double st, double Ht, double eN, dou
         double dlw = dl0, dle = 0.0;
         if (x > 0) {
             double dH0 = 0.0;
-            if (c->n_t != 0.0 && tw > 0)
-                dH0 = (Ht - c->Hs_a) * c->n_t * (2.0 / M_PI) * pow(tw, c->n_t - 1.0);
+            /* dH0/dω ∝ (2ω/π)^(n_t − 1) is unbounded at ω → 0 for n_t < 1: evaluated at
+             * ω ≥ 1.6e-12 rad so that the tangent stays finite */
+            if (c->n_t != 0.0)
+                dH0 = (Ht - c->Hs_a) * c->n_t * (2.0 / M_PI) * pow(fmax(tw, 1e-12), c->n_t - 1.0);
             /* lnσ_bt = lnσ0 − H0 (ε_max − σ0/E0)/σ0 */
             dlw = dl0 - (dH0 * x / sig0 - H0 * dl0 / E0 - H0 * x * dl0 / sig0);
             dle = -H0 / sig0;
         }
         /* ω = atan2(ε_N, √α ε_T): ∂ω/∂ε_N = √α ε_T/ε², ∂ω/∂ε_T = −√α ε_N/ε² */
-        const double dwN = c->sqa * eT / (e * e), dwT = -c->sqa * eN / (e * e);
+        const double dwN = (c->sqa * eT / e) / e, dwT = -(c->sqa * eN / e) / e;
         const double deN = (emax > 0 && eN >= ho[LASR_CUSATIS_H_EPS_NMAX]) ? eNmax / emax : 0.0;
         const double deT =
             (emax > 0 && eT > 0 && eT >= ho[LASR_CUSATIS_H_EPS_TMAX]) ? a * eTmax / emax : 0.0;
@@ -442,9 +449,10 @@ static double fracture(const law_consts *c, double st, double Ht, double eN, dou
         ds[1] = dsT * uM;
         ds[2] = dsT * uL;
     }
+    const double gn[3] = {g[0] / e, g[1] / e, g[2] / e}; /* no ε² (underflow of tiny strains) */
     for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++)
-            K[3 * i + j] = (i == j ? r * Ad[i] : 0.0) - r * g[i] * g[j] / (e * e) + g[i] / e * ds[j];
+            K[3 * i + j] = (i == j ? r * Ad[i] : 0.0) - r * gn[i] * gn[j] + gn[i] * ds[j];
     return diss;
 }
 
@@ -573,6 +581,8 @@ static int cusatis_eval(const void *params, const lasr_facet_batch *b)
             diss = fracture(&c, st, Ht, eN, eM, eL, eT, eNmax, eTmax, ho, sig, Kp);
         else
             diss = compression(&c, p->r_st * st, eN, eM, eL, eV, ho, sig, Kp);
+        if (!isfinite(sig[0] + sig[1] + sig[2]))
+            return LASR_RETRY; /* e.g. the densification exponential overflowed */
         b->sig_N[f] = sig[0];
         b->sig_M[f] = sig[1];
         b->sig_L[f] = sig[2];

@@ -204,6 +204,36 @@ static void test_status_history_outputs(void)
     ell = 10;
     eN = NAN;
     CHECK(lasr_facet_law_cusatis2011.eval(&p, &b) > 0);
+    /* extreme but finite strains give finite results or a recoverable status, never NaN */
+    {
+        const double ex[][4] = {{1e-170, 0, 0, 0},   {1e-170, 1e-171, 0, 0}, {1e-300, 1e-300, 1e-300, 0},
+                                {1, 0, 0, 0},        {0.5, 2, -1, 0},        {-0.5, 0, 0, -0.5},
+                                {-0.05, 1, 1, -0.05}, {-1e-170, 1e-170, 0, 0}, {-50, 0, 0, -50}};
+        int nonfinite = 0, nretry = 0;
+        for (size_t i = 0; i < 2 * sizeof ex / sizeof ex[0]; i++) {
+            p.tangent = i % 2 ? LASR_CUSATIS_TANGENT_CONSISTENT : LASR_CUSATIS_TANGENT_SECANT;
+            const double h0[NH] = {0};
+            double s3[3], K[9], hx[NH];
+            const double *x = ex[i / 2];
+            int st = eval1(&p, x[0], x[1], x[2], NULL, &x[3], 10.0, h0, hx, s3, K);
+            if (st == 0) {
+                for (int k = 0; k < 3; k++)
+                    nonfinite += !isfinite(s3[k]);
+                for (int k = 0; k < 9; k++)
+                    nonfinite += !isfinite(K[k]);
+                for (int k = 0; k < NH; k++)
+                    nonfinite += !isfinite(hx[k]);
+            } else {
+                CHECK(st > 0);
+                nretry++;
+            }
+        }
+        CHECK(nonfinite == 0);
+        /* none of these is inadmissible: an infinite σ_bc (the densification exponential
+         * at ε_V = −50) only means that the bound is not active */
+        CHECK(nretry == 0);
+        p.tangent = LASR_CUSATIS_TANGENT_SECANT;
+    }
     /* virgin history: zeros, with a stride */
     double hist[NH * 7];
     for (int i = 0; i < NH * 7; i++)
