@@ -77,16 +77,21 @@ static void run(const lasr_facet_cusatis_params *p, double ell, int nw, const do
         }
 }
 
-/* The tally never decreases (its increments are ≥ 0 by construction: round-off only). */
-static void check_tally_monotone(const char *what)
+/* The tally never decreases (its increments are ≥ 0 by construction: round-off only).
+ * Returns the smallest increment of the trapezoid measure ℓ(∫σ·dε − ψ). */
+static double check_tally_monotone(const char *what)
 {
     int bad = 0;
-    for (int i = 1; i < S.n; i++)
+    double ext_min = 0;
+    for (int i = 1; i < S.n; i++) {
         if (S.D[i] < S.D[i - 1] * (1 - 1e-15))
             bad++;
-    printf("%s: %d steps, final dissipation %.6e N/mm (trapezoid %.6e)\n", what, S.n - 1,
-           S.D[S.n - 1], S.Dext[S.n - 1]);
+        ext_min = fmin(ext_min, S.Dext[i] - S.Dext[i - 1]);
+    }
+    printf("%s: %d steps, final dissipation %.6e N/mm (trapezoid %.6e), min trapezoid "
+           "increment %.2e\n", what, S.n - 1, S.D[S.n - 1], S.Dext[S.n - 1], ext_min);
     CHECK(bad == 0);
+    return ext_min;
 }
 
 /* ---- (a) cyclic tension with growing amplitude, through compression and back --------- */
@@ -191,7 +196,9 @@ static void compression_no_volume(void)
         }
     }
     run(&p, ell, nf, (const double(*)[3])fine, 100);
-    check_tally_monotone("compression, eps_V = 0");
+    /* ∫σ·dε − ψ never decreases beyond round-off here: every step is elastic or starts
+     * and ends on the flat boundary (the grid hits ε_c0), where the trapezoid is exact */
+    CHECK(check_tally_monotone("compression, eps_V = 0") >= -1e-13 * S.D[S.n - 1]);
     const double tol_s = 1e-12 * p.sigma_c0;
     int bad = 0;
     for (int i = 1; i <= 1000; i++) {
@@ -252,7 +259,9 @@ static void compression_with_volume(const char *set, double unload_at)
     run(&p, ell, nf, (const double(*)[3])fine, 200);
     char what[96];
     snprintf(what, sizeof what, "compression, eps_V = eps_N (%s)", set);
-    check_tally_monotone(what);
+    double ext_min = check_tally_monotone(what);
+    if (p.Ed_ratio == 1) /* ψ = ½σ²/E0 is the recoverable energy only when E_d = E0 */
+        CHECK(ext_min >= -1e-13 * S.D[S.n - 1]);
     int n_bound = 0, bound_bad = 0, over = 0, slope_bad = 0, n_unload = 0;
     const double Ed = p.Ed_ratio * p.E0;
     for (int i = 1; i < S.n; i++) {
@@ -330,7 +339,8 @@ static void compression_shear(int with_volume)
         char what[80];
         snprintf(what, sizeof what, "compression %g MPa + cyclic shear%s", sNs[j],
                  with_volume ? " (eps_V = eps_N)" : "");
-        check_tally_monotone(what);
+        /* constant σ_bs, every step elastic or on the boundary: ≥ −round-off */
+        CHECK(check_tally_monotone(what) >= -1e-13 * S.D[S.n - 1]);
         int over = 0, slope_bad = 0, nsl = 0;
         for (int i = 401; i < S.n; i++) {
             if (fabs(S.sM[i]) > sbs * (1 + 1e-12))
