@@ -22,6 +22,7 @@
 #include "run_chem.h"
 
 #include "lasr/geom.h"
+#include "lasr/plot.h"
 
 #include <gsl/gsl_rng.h>
 #include <math.h>
@@ -215,6 +216,16 @@ int lasr_run_chemistry(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
     int rc_close = lasr_csv_close(ctx, &csv);
     if (!rc)
         rc = rc_close;
+    if (n_done > 0 && lasr_scn_bool(s, "output.plot")) {
+        static const lasr_plot_series ser[2] = {{"eps_free_est", "free expansion (estimate)", 100.0},
+                                                {"mean_dD_over_D", "mean dD/D", 100.0}};
+        double t0 = lasr_wtime();
+        int prc = lasr_plot_csv(ctx, outdir, "series", "series.csv", "t_days", "time (days)",
+                                "%", lasr_scn_name(s), 2, ser, 0, 0);
+        lasr_timings_add(t, "output", lasr_wtime() - t0);
+        if (!rc)
+            rc = prc;
+    }
     if (n_done > 0) {
         const double *last = rows + (n_done - 1) * LASR_CHEM_N_COLS;
         lasr_summary_num(sum, "final.t_days", last[LASR_CHEM_COL_T]);

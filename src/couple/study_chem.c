@@ -13,6 +13,8 @@
  */
 #include "run_chem.h"
 
+#include "lasr/plot.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -31,29 +33,6 @@ static double rel_l2(const double *rows, const double *ref, int64_t n, int col)
         den += ref[k * LASR_CHEM_N_COLS + col] * ref[k * LASR_CHEM_N_COLS + col];
     }
     return den > 0.0 ? sqrt(num / den) : sqrt(num);
-}
-
-static int gnuplot_on_path(void)
-{
-    const char *path = getenv("PATH");
-    if (!path)
-        return 0;
-    char buf[4096];
-    const char *p = path;
-    while (*p) {
-        const char *e = strchr(p, ':');
-        size_t len = e ? (size_t)(e - p) : strlen(p);
-        snprintf(buf, sizeof buf, "%.*s/gnuplot", (int)len, p);
-        FILE *f = fopen(buf, "r");
-        if (f) {
-            fclose(f);
-            return 1;
-        }
-        if (!e)
-            break;
-        p = e + 1;
-    }
-    return 0;
 }
 
 static int write_plot(lasr_ctx *ctx, const char *outdir)
@@ -76,7 +55,7 @@ static int write_plot(lasr_ctx *ctx, const char *outdir)
                "     '' every ::2 using 5:4:(sprintf('%%.0e', $3)) with labels offset 0,1\n");
     if (fclose(f) != 0)
         return lasr_error(ctx, LASR_ERR_IO, "cannot write %s", path);
-    if (gnuplot_on_path()) {
+    if (lasr_plot_have_gnuplot()) {
         char cmd[4200];
         snprintf(cmd, sizeof cmd, "cd '%s' && gnuplot study.gp 2>/dev/null", outdir);
         if (system(cmd) != 0)

@@ -6,6 +6,7 @@
 #include "testlib.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #define NA 3
@@ -46,8 +47,10 @@ int main(void)
     /* δ → 0: the ODE converges to the equilibrium M_i = M_∞.  The lag of a first-order
      * relaxation behind a slowly moving target is τ dM_∞/dt with τ = δ²/C_i0, so the
      * error falls like δ²: each factor 1/√10 in δ must gain at least a factor 5 (ideal 10),
-     * and δ = 0.01 mm is within 1e-4 relative.  At rtol 1e-10 the integration error is far
-     * below these differences. */
+     * and δ = 0.003 mm is within 1e-4 relative (C_i0 = 0.02 mm²/day: τ from 4.5 d down to
+     * 4.5e-4 d, all in the asymptotic regime τ ≪ 60 d).  At rtol 1e-10 the integration
+     * error is far below these differences. */
+    p.Ci0 = 0.02;
     lasr_asr_alnaggar_params q = p;
     q.quasi_static = 1;
     CHECK(run_const(ctx, &q, T0, 1.0, 60.0, 1e-10, Mq, NULL) == 0);
@@ -55,7 +58,7 @@ int main(void)
     double prev = INFINITY;
     int falls = 1;
     double last = 0.0;
-    for (double delta = 1.0; delta >= 0.0099; delta /= sqrt(10.0)) {
+    for (double delta = 0.3; delta >= 0.0029; delta /= sqrt(10.0)) {
         q = p;
         q.delta = delta;
         CHECK(run_const(ctx, &q, T0, 1.0, 60.0, 1e-10, M, NULL) == 0);
@@ -63,6 +66,7 @@ int main(void)
         for (int i = 0; i < NA; i++)
             err = fmax(err, fabs(M[i] - Mq[i]) / Mq[i]);
         falls &= err < prev / 5.0;
+        printf("delta = %.4f mm: max relative |M_ode - M_eq| = %.3e\n", delta, err);
         prev = err;
         last = err;
     }
