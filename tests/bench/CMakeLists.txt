@@ -23,3 +23,11 @@ target_link_libraries(bench_mesh PRIVATE lasr_lib)
 target_compile_options(bench_mesh PRIVATE ${LASR_WARNINGS})
 set_target_properties(bench_mesh PROPERTIES LINKER_LANGUAGE CXX
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+
+# Chemistry (issue 4): CVODE over N aggregates, block vs KLU, cost per RHS evaluation.
+add_executable(bench_chem bench_chem.c)
+target_link_libraries(bench_chem PRIVATE lasr_lib)
+target_include_directories(bench_chem PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/models)
+target_compile_options(bench_chem PRIVATE ${LASR_WARNINGS})
+set_target_properties(bench_chem PROPERTIES LINKER_LANGUAGE CXX
+  RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)

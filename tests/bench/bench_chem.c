@@ -1,9 +1,10 @@
 /* bench_chem.c — chemistry benchmark (BENCHMARKS.md, "Chemistry (issue 4)"): for N
  * aggregates (Fuller 6–12 mm, the chem_ctp_38C mix) over two years at 38 °C and rtol 1e-6,
  * the run time, peak memory and CVODE statistics of each Jacobian strategy, the cost per
- * aggregate per right-hand-side evaluation inside the run (run time / (nfe N)) against
+ * aggregate per right-hand-side evaluation inside the run (run CPU time / (nfe N)) against
  * the RHS arithmetic alone (the kernel timed in a loop), and the cost of one N_Vector
- * norm for scale.  Usage: bench_chem N [block|klu] */
+ * norm for scale (both in process CPU time).  Wall and process CPU seconds are both printed: on a shared machine the
+ * wall time includes waiting for a core.  Usage: bench_chem N [block|klu] [wrms|max] */
 #include "asr_alnaggar2013.h"
 #include "lasr/chem.h"
 #include "lasr/geom.h"
@@ -13,11 +14,20 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/resource.h>
+#include <time.h>
+
+static double cpu_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
 
 int main(int argc, char **argv)
 {
     int64_t n = argc > 1 ? atoll(argv[1]) : 100000;
     int klu = argc > 2 && strcmp(argv[2], "klu") == 0;
+    int norm_max = argc > 3 && strcmp(argv[3], "max") == 0;
     lasr_ctx *ctx;
     lasr_ctx_create(&ctx);
     lasr_asr_alnaggar_params p;
@@ -42,26 +52,28 @@ int main(int argc, char **argv)
     }
     lasr_asr_env e = {311.15, 1.0};
     int reps = (int)(2e7 / (double)n) + 1;
-    double t0 = lasr_wtime();
+    double t0 = cpu_s();
     for (int r = 0; r < reps; r++)
         ops->rhs(&p, &e, n, aux, y, yd);
-    double ns_rhs = (lasr_wtime() - t0) / ((double)reps * (double)n) * 1e9;
+    double ns_rhs = (cpu_s() - t0) / ((double)reps * (double)n) * 1e9;
 
     /* one WRMS norm over the 2n states */
     SUNContext sctx;
     SUNContext_Create(NULL, &sctx);
     N_Vector v = N_VMake_Serial(2 * n, yd, sctx), w = N_VMake_Serial(2 * n, y, sctx);
-    t0 = lasr_wtime();
+    t0 = cpu_s();
     double acc = 0.0;
     for (int r = 0; r < reps; r++)
         acc += N_VWrmsNorm(v, w);
-    double ns_norm = (lasr_wtime() - t0) / ((double)reps * (double)n) * 1e9;
+    double ns_norm = (cpu_s() - t0) / ((double)reps * (double)n) * 1e9;
 
     lasr_chem_config cfg = {.ops = ops, .par = &p, .rtol = 1e-6, .atol = 1e-9,
                             .max_step_days = 7.0,
-                            .jacobian = klu ? LASR_CHEM_JAC_KLU : LASR_CHEM_JAC_BLOCK};
+                            .jacobian = klu ? LASR_CHEM_JAC_KLU : LASR_CHEM_JAC_BLOCK,
+                            .norm_max = norm_max};
     lasr_chem *c;
     t0 = lasr_wtime();
+    double c0 = cpu_s();
     if (lasr_chem_create(ctx, &cfg, env, n, D, &c)) {
         fprintf(stderr, "%s\n", ctx->message);
         return 1;
@@ -79,16 +91,16 @@ int main(int argc, char **argv)
         }
     }
     lasr_chem_observe(c, alpha, NULL, NULL);
-    double wall = lasr_wtime() - t0;
+    double wall = lasr_wtime() - t0, cpu = cpu_s() - c0;
     lasr_chem_stats st;
     lasr_chem_get_stats(c, &st);
     struct rusage ru;
     getrusage(RUSAGE_SELF, &ru);
-    printf("N=%lld jac=%s wall=%.3f s  peak_rss=%.1f MB  nst=%ld nfe=%ld nni=%ld nsetups=%ld njev=%ld "
-           "netf=%ld ncfn=%ld  run/(nfe N)=%.1f ns  rhs_alone=%.1f ns  wrms_norm=%.2f ns per aggregate "
+    printf("N=%lld jac=%s norm=%s wall=%.3f s cpu=%.3f s  peak_rss=%.1f MB  nst=%ld nfe=%ld nni=%ld nsetups=%ld njev=%ld "
+           "netf=%ld ncfn=%ld  cpu/(nfe N)=%.1f ns  rhs_alone=%.1f ns  wrms_norm=%.2f ns per aggregate "
            "(check %g %g)\n",
-           (long long)n, klu ? "klu" : "block", wall, ru.ru_maxrss / 1024.0, st.nst, st.nfe, st.nni,
-           st.nsetups, st.njev, st.netf, st.ncfn, wall / ((double)st.nfe * (double)n) * 1e9, ns_rhs,
+           (long long)n, klu ? "klu" : "block", norm_max ? "max" : "wrms", wall, cpu, ru.ru_maxrss / 1024.0, st.nst, st.nfe, st.nni,
+           st.nsetups, st.njev, st.netf, st.ncfn, cpu / ((double)st.nfe * (double)n) * 1e9, ns_rhs,
            ns_norm, acc > 0 ? 1.0 : 0.0, alpha[0]);
     lasr_chem_destroy(&c);
     N_VDestroy(v);
