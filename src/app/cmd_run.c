@@ -15,10 +15,11 @@ static runner_fn pick_runner(lasr_ctx *ctx, const lasr_scenario *s, int study)
 {
     const char *mech = lasr_scn_str(s, "physics.mechanics");
     int chem = lasr_scn_bool(s, "physics.chemistry");
-    if (strcmp(mech, "ldpm") == 0) {
+    if (strcmp(mech, "ldpm") == 0 && !chem) {
         lasr_scn_key_error(ctx, s, "physics.mechanics",
-                           "the full LDPM facet law (fracture, pore collapse, friction) is not "
-                           "implemented yet; use none or elastic");
+                           "mechanics-only scenes with the full LDPM facet law (displacement-"
+                           "controlled tension/compression tests) are not implemented yet; use "
+                           "elastic, or ldpm with physics.chemistry: true");
         return NULL;
     }
     if (strcmp(mech, "none") == 0) {

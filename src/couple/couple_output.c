@@ -2,7 +2,8 @@
  *
  * result.h5: /mesh (lasr_h5_write_mesh without the facet detail), /steps/NNNNNN/
  * {displacement, rotation, reaction_degree, water} per particle and {eigenstrain,
- * traction} per facet (traction columns σ_N, σ_M, σ_L), /series/<column>, /provenance.
+ * traction, crack_opening (cracking law only)} per facet (traction columns σ_N, σ_M, σ_L),
+ * /series/<column>, /provenance.
  * The file lives as result.h5.tmp until closed, so a killed run never leaves a
  * truncated result.h5 behind. */
 #include "couple_output.h"
@@ -59,7 +60,8 @@ static const double *dof_block(lasr_couple_output *o, const double *q, int c0)
 
 int lasr_couple_output_step(lasr_ctx *ctx, lasr_couple_output *o, double t_days, const double *q,
                             const double *alpha, const double *water, const double *eps0,
-                            const double *sig_N, const double *sig_M, const double *sig_L)
+                            const double *sig_N, const double *sig_M, const double *sig_L,
+                            const double *crack_opening)
 {
     const lasr_mesh *m = o->m;
     int64_t np = m->n_particles, nf = m->n_facets;
@@ -85,6 +87,8 @@ int lasr_couple_output_step(lasr_ctx *ctx, lasr_couple_output *o, double t_days,
     }
     if ((rc = lasr_h5_write_f64(ctx, o->h5, DSET("traction"), 2, d_f3, o->buf, "MPa")))
         return rc;
+    if (crack_opening && (rc = lasr_h5_write_f64(ctx, o->h5, DSET("crack_opening"), 1, d_f, crack_opening, "mm")))
+        return rc;
 #undef DSET
     if ((rc = lasr_h5_attr_f64(ctx, o->h5, g, "t_days", t_days)))
         return rc;
@@ -100,13 +104,15 @@ int lasr_couple_output_step(lasr_ctx *ctx, lasr_couple_output *o, double t_days,
 }
 
 int lasr_couple_output_close(lasr_ctx *ctx, lasr_couple_output *o, int n_rows, int n_cols,
-                             const char *const *cols, const double *rows)
+                             const char *const *cols, const double *rows, int with_crack)
 {
     int rc = LASR_OK;
     double *col = malloc((size_t)(n_rows + 1) * sizeof *col);
     if (!col)
         rc = lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
     for (int c = 0; rc == LASR_OK && c < n_cols; c++) {
+        if (!with_crack && strcmp(cols[c], "cracked_facet_fraction") == 0)
+            continue;
         for (int r = 0; r < n_rows; r++)
             col[r] = rows[r * n_cols + c];
         char path[160];
@@ -138,6 +144,7 @@ int lasr_couple_output_close(lasr_ctx *ctx, lasr_couple_output *o, int n_rows, i
     static const lasr_xdmf_field ffields[] = {
         {"eigenstrain", 1, 1, "/steps/%06d/eigenstrain"},
         {"traction", 1, 3, "/steps/%06d/traction"},
+        {"crack_opening", 1, 1, "/steps/%06d/crack_opening"},
     };
     char path[4200];
     if (rc == LASR_OK) {
@@ -146,7 +153,8 @@ int lasr_couple_output_close(lasr_ctx *ctx, lasr_couple_output *o, int n_rows, i
     }
     if (rc == LASR_OK) {
         snprintf(path, sizeof path, "%s/result_facets.xdmf", o->dir);
-        rc = lasr_xdmf_write_series(ctx, path, "result.h5", o->m, 1, 1, fstat, o->n_steps, o->t, 2, ffields);
+        rc = lasr_xdmf_write_series(ctx, path, "result.h5", o->m, 1, 1, fstat, o->n_steps, o->t,
+                                     with_crack ? 3 : 2, ffields);
     }
     free(o->buf);
     free(o->t);

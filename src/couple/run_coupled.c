@@ -21,6 +21,9 @@
  * Loads: free (only the six rigid-body modes removed), a sustained axial compressive
  * stress (pressure on the top face, sliding support of the bottom face), and passive
  * lateral restraint of a cylinder by a steel ring (radial springs on the mantle, add_ring).
+ * Facet law: elastic, or (physics.mechanics: ldpm) the Cusatis 2011 law with fracture,
+ * pore collapse and friction; then series.csv has cracked_facet_fraction (facets whose
+ * crack opening exceeds output.crack_opening_mm) and result.h5 the crack opening.
  * Mechanics feeds nothing back into the chemistry in this model (Alnaggar et al. 2013
  * as implemented here): the gel swells the same whatever the confinement.
  */
@@ -28,7 +31,7 @@
 
 #include "asr_alnaggar2013.h"
 #include "couple_output.h"
-#include "facet_elastic.h"
+#include "scene_law.h"
 #include "lasr/chem.h"
 #include "lasr/csv.h"
 #include "lasr/geom.h"
@@ -41,8 +44,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-enum { C_T, C_TC, C_RH, C_ALPHA, C_WATER, C_EAX, C_ELAT, C_EVOL, C_WALL, N_COLS };
-static const char *const cols[N_COLS] = {
+/* Columns of series.csv; cracked_facet_fraction only with the cracking law (ldpm). */
+enum { C_T, C_TC, C_RH, C_ALPHA, C_WATER, C_EAX, C_ELAT, C_EVOL, C_CRACK, C_WALL, N_COLS };
+static const char *const cols_all[N_COLS] = {
+    "t_days", "T_C", "rh", "reaction_degree", "imbibed_water_kg_m3",
+    "eps_axial", "eps_lateral", "eps_vol", "cracked_facet_fraction", "wall_s",
+};
+static const char *const cols_elastic[N_COLS - 1] = {
     "t_days", "T_C", "rh", "reaction_degree", "imbibed_water_kg_m3",
     "eps_axial", "eps_lateral", "eps_vol", "wall_s",
 };
@@ -53,8 +61,9 @@ typedef struct coupled {
     lasr_chem *chem;
     int64_t *agg;           /* [sc.n] particle index of aggregate k */
     lasr_mech *me;
-    lasr_facet_elastic_params elastic;
-    lasr_facet_law law;
+    lasr_scene_law law;
+    double crack_w;         /* output.crack_opening_mm: a facet opened wider is cracked */
+    double *w_mag;          /* [n_facets] crack opening magnitude (ldpm only) */
     lasr_newton *nt;
     lasr_bc *bc;
     double *q, *q_last;     /* [ndof] current and last converged DOFs */
@@ -86,6 +95,7 @@ static void coupled_free(coupled *c)
     free(c->alpha);
     free(c->water);
     free(c->buf);
+    free(c->w_mag);
     free(c->rows);
 }
 
@@ -157,14 +167,15 @@ static int setup_mechanics(lasr_ctx *ctx, const lasr_scenario *s, coupled *c)
     int rc = lasr_mech_create(ctx, m, &c->me);
     if (rc)
         return rc;
-    c->elastic.E0 = lasr_scn_num(s, "material.E0_MPa");
-    c->elastic.alpha = lasr_scn_num(s, "material.alpha");
-    c->law.ops = &lasr_facet_law_elastic;
-    c->law.params = &c->elastic;
+    if ((rc = lasr_scene_law_init(ctx, s, &c->law)))
+        return rc;
+    c->crack_w = lasr_scn_num(s, "output.crack_opening_mm");
+    if (c->law.inelastic && !(c->w_mag = calloc((size_t)m->n_facets + 1, sizeof(double))))
+        return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
     lasr_newton_opts o;
     lasr_scene_newton_opts(s, &o);
     int kind = lasr_linsolve_kind_parse(lasr_scn_str(s, "solver.linear"));
-    rc = lasr_newton_create(ctx, c->me, &c->law, (lasr_linsolve_kind)kind, &o, &c->nt);
+    rc = lasr_newton_create(ctx, c->me, &c->law.law, (lasr_linsolve_kind)kind, &o, &c->nt);
     if (rc)
         return rc;
     int64_t ndof = lasr_mech_ndof(c->me);
@@ -260,6 +271,28 @@ static int equilibrate(lasr_ctx *ctx, coupled *c, int max_sub, double t, int *us
                       t, max_sub);
 }
 
+/* Crack opening magnitudes of the last equilibrium into c->w_mag; the fraction of facets
+ * opened wider than output.crack_opening_mm. */
+static double crack_fraction(coupled *c)
+{
+    const lasr_mesh *m = c->mesh;
+    const double *eN = lasr_newton_strain(c->nt, 0), *eM = lasr_newton_strain(c->nt, 1),
+                 *eL = lasr_newton_strain(c->nt, 2);
+    const double *sN = lasr_newton_traction(c->nt, 0), *sM = lasr_newton_traction(c->nt, 1),
+                 *sL = lasr_newton_traction(c->nt, 2);
+    int64_t n = 0;
+    for (int64_t f = 0; f < m->n_facets; f++) {
+        double w[3];
+        c->w_mag[f] = lasr_facet_cusatis_crack_opening(&c->law.cusatis, eN[f] - c->eps0[f], eM[f], eL[f], sN[f],
+                                                       sM[f], sL[f], m->facet_length[f], w);
+        /* compaction (w_N < 0 with no shear slip) is not a crack */
+        if (w[0] <= 0.0 && hypot(w[1], w[2]) <= c->crack_w)
+            c->w_mag[f] = 0.0;
+        n += c->w_mag[f] > c->crack_w;
+    }
+    return (double)n / (double)m->n_facets;
+}
+
 static int add_row(lasr_ctx *ctx, coupled *c, lasr_csv *csv, double t, double wall)
 {
     double eps[3];
@@ -292,9 +325,16 @@ static int add_row(lasr_ctx *ctx, coupled *c, lasr_csv *csv, double t, double wa
     row[C_EAX] = eps[0] - c->eps_ref[0];
     row[C_ELAT] = eps[1] - c->eps_ref[1];
     row[C_EVOL] = eps[2] - c->eps_ref[2];
+    row[C_CRACK] = c->law.inelastic ? crack_fraction(c) : 0.0;
     row[C_WALL] = wall;
     c->n_rows++;
-    return lasr_csv_row(ctx, csv, row);
+    if (c->law.inelastic)
+        return lasr_csv_row(ctx, csv, row);
+    /* The elastic law cannot crack: the column is left out (interface.md). */
+    double short_row[N_COLS - 1];
+    memcpy(short_row, row, C_CRACK * sizeof(double));
+    short_row[C_CRACK] = wall;
+    return lasr_csv_row(ctx, csv, short_row);
 }
 
 static void fill_summary(coupled *c, lasr_summary *sum)
@@ -311,6 +351,8 @@ static void fill_summary(coupled *c, lasr_summary *sum)
         lasr_summary_num(sum, "final.eps_lateral", r[C_ELAT]);
         lasr_summary_num(sum, "final.eps_vol", r[C_EVOL]);
         lasr_summary_num(sum, "final.reaction_degree", r[C_ALPHA]);
+        if (c->law.inelastic)
+            lasr_summary_num(sum, "final.cracked_facet_fraction", r[C_CRACK]);
     }
     if (c->chem) {
         lasr_chem_stats st;
@@ -364,7 +406,8 @@ int lasr_run_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir, 
     char path[4200];
     snprintf(path, sizeof path, "%s/series.csv", outdir);
     if (rc == LASR_OK)
-        rc = lasr_csv_open(ctx, path, N_COLS, cols, &csv);
+        rc = c.law.inelastic ? lasr_csv_open(ctx, path, N_COLS, cols_all, &csv)
+                             : lasr_csv_open(ctx, path, N_COLS - 1, cols_elastic, &csv);
     double t_out = 0.0;
     if (rc == LASR_OK) {
         rc = lasr_couple_output_open(ctx, &out, outdir, c.mesh, s);
@@ -386,7 +429,8 @@ int lasr_run_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir, 
         rc = add_row(ctx, &c, csv, 0.0, lasr_wtime() - wall0);
     if (rc == LASR_OK) {
         const double *sg[3] = {lasr_newton_traction(c.nt, 0), lasr_newton_traction(c.nt, 1), lasr_newton_traction(c.nt, 2)};
-        rc = lasr_couple_output_step(ctx, &out, 0.0, c.q, c.alpha, c.water, c.eps0, sg[0], sg[1], sg[2]);
+        rc = lasr_couple_output_step(ctx, &out, 0.0, c.q, c.alpha, c.water, c.eps0, sg[0], sg[1], sg[2],
+                                     c.law.inelastic ? c.w_mag : NULL);
     }
     double t_end = lasr_scn_num(s, "time.end_days"), dt_out = lasr_scn_num(s, "time.output_interval_days");
     double tol = lasr_scn_num(s, "coupling.max_eigenstrain_increment");
@@ -431,7 +475,8 @@ int lasr_run_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir, 
             if (rc == LASR_OK && fields && (n_out % field_every == 0 || time >= t_end)) {
                 const double *sg[3] = {lasr_newton_traction(c.nt, 0), lasr_newton_traction(c.nt, 1),
                                        lasr_newton_traction(c.nt, 2)};
-                rc = lasr_couple_output_step(ctx, &out, time, c.q, c.alpha, c.water, c.eps0, sg[0], sg[1], sg[2]);
+                rc = lasr_couple_output_step(ctx, &out, time, c.q, c.alpha, c.water, c.eps0, sg[0], sg[1], sg[2],
+                                             c.law.inelastic ? c.w_mag : NULL);
             }
             t_out += lasr_wtime() - t1;
         }
@@ -440,7 +485,7 @@ int lasr_run_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir, 
     /* Whatever happened after the files were opened, close them valid. */
     double t1 = lasr_wtime();
     if (out_open) {
-        int crc = lasr_couple_output_close(ctx, &out, c.n_rows, N_COLS, cols, c.rows);
+        int crc = lasr_couple_output_close(ctx, &out, c.n_rows, N_COLS, cols_all, c.rows, c.law.inelastic);
         if (rc == LASR_OK)
             rc = crc;
     }

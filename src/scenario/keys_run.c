@@ -17,5 +17,7 @@ const lasr_key_def lasr_keys_run[] = {
      "write fields to result.h5 at every N-th output time (t = 0 and the end are always written)"},
     {"output.plot", LASR_T_BOOL, "true", 0, 0, 0, "", NULL,
      "draw series.png with gnuplot when gnuplot is installed (series.gp is always written)"},
+    {"output.crack_opening_mm", LASR_T_DOUBLE, "0.001", 0, 10, LASR_KEY_MIN_EXCLUSIVE, "mm", NULL,
+     "a facet whose crack opening exceeds this counts in cracked_facet_fraction (physics.mechanics: ldpm)"},
     {NULL, 0, NULL, 0, 0, 0, NULL, NULL, NULL},
 };
