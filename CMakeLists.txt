@@ -14,6 +14,8 @@ endif()
 option(LASR_WERROR "Treat compiler warnings as errors (CI)" OFF)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(LasrDependencies)
+include(LasrSanitizers)
+include(LasrFuzz)
 
 set(LASR_WARNINGS -Wall -Wextra)
 if(LASR_WERROR)

@@ -48,7 +48,8 @@ foreach(label ${LASR_TEST_LABELS})
       LASR_BIN=$<TARGET_FILE:lasr>
       LASR_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
       LASR_TEST_TMP=${_tmp}
+      ${LASR_SANITIZER_ENV}
       ${CMAKE_COMMAND} -E chdir ${CMAKE_CURRENT_BINARY_DIR} ${_cmd})
-    set_tests_properties(${_test} PROPERTIES LABELS ${label} TIMEOUT 600)
+    set_tests_properties(${_test} PROPERTIES LABELS ${label} TIMEOUT 600 SKIP_RETURN_CODE 77)
   endforeach()
 endforeach()

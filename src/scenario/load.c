@@ -578,15 +578,18 @@ char *lasr_scn_resolved_yaml(const lasr_scenario *s)
     for (int i = 0; i < s->n; i++) {
         if (!s->v[i].has_value)
             continue;
+        /* Texts are escaped with at most 4 characters per byte (\xNN). */
         size_t need = 64 + strlen(s->v[i].def->key) +
-                      (s->v[i].def->type == LASR_T_HISTORY ? (size_t)s->v[i].hist.n * 56 + 160 : 8200);
+                      (s->v[i].def->type == LASR_T_HISTORY ? (size_t)s->v[i].hist.n * 56 + 160
+                       : s->v[i].str                       ? 4 * strlen(s->v[i].str) + 200
+                                                           : 200);
         char *val = malloc(need);
         if (!val) {
             free(out);
             return NULL;
         }
         lasr_value_format(&s->v[i], val, need);
-        size_t add = strlen(s->v[i].def->key) + strlen(val) + 4;
+        size_t add = strlen(s->v[i].def->key) + strlen(val) + 16;
         if (len + add + 1 > cap) {
             while (len + add + 1 > cap)
                 cap *= 2;
@@ -598,7 +601,11 @@ char *lasr_scn_resolved_yaml(const lasr_scenario *s)
             }
             out = n;
         }
-        len += (size_t)sprintf(out + len, "%s: %s\n", s->v[i].def->key, val);
+        /* Keys holding their default are written as comments: the text then loads back
+         * to the same values even where two keys exclude each other (temperature_C has a
+         * default, temperature_K may be given instead). */
+        len += (size_t)sprintf(out + len, "%s%s: %s\n", s->v[i].set ? "" : "# (default) ",
+                               s->v[i].def->key, val);
         free(val);
     }
     return out;

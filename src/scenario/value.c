@@ -373,12 +373,18 @@ void lasr_value_format(const lasr_value *v, char *buf, size_t size)
         return;
     case LASR_T_ENUM:
     case LASR_T_STRING: {
-        /* Double-quoted YAML string with \ and " escaped. */
+        /* Double-quoted YAML string with \ and " escaped, and control characters as
+         * \xNN: raw, libyaml would refuse them when the resolved scenario is read back. */
         size_t o = 0;
         if (o + 1 < size)
             buf[o++] = '"';
-        for (const char *p = v->str ? v->str : ""; *p && o + 3 < size; p++) {
-            if (*p == '"' || *p == '\\')
+        for (const char *p = v->str ? v->str : ""; *p && o + 5 < size; p++) {
+            unsigned char c = (unsigned char)*p;
+            if (c < 0x20 || c == 0x7f) {
+                o += (size_t)snprintf(buf + o, size - o, "\\x%02X", c);
+                continue;
+            }
+            if (c == '"' || c == '\\')
                 buf[o++] = '\\';
             buf[o++] = *p;
         }
