@@ -50,7 +50,9 @@ const lasr_key_def lasr_keys_mesostructure[] = {
      "minimum distance of an aggregate from the specimen surface, as a multiple of d_min"},
     {"mesostructure.boundary_spacing", LASR_T_DOUBLE, "1.5", 1, 2, 0, "-", NULL,
      "spacing of the boundary nodes on the specimen surface, as a multiple of d_min"},
-    {"mesostructure.max_attempts", LASR_T_INT, "100000", 100, 1e9, 0, "-", NULL,
+    /* At most 1e7: a rejection costs ~0.1 µs, so a jammed packing still fails within
+     * about a second (1e9 allowed minutes of spinning on hostile input). */
+    {"mesostructure.max_attempts", LASR_T_INT, "100000", 100, 1e7, 0, "-", NULL,
      "placement gives up (packing error) after this many rejected positions for one aggregate"},
     {"mesostructure.source", LASR_T_STRING, NULL, 0, 0, 0, "", NULL,
      "optional prefix of a FreeCAD/Chrono LDPM pre-processor set (<prefix>-data-particles.dat, "

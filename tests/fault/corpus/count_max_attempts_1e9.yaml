@@ -1,0 +1,2 @@
+mesostructure:
+  max_attempts: 1000000000
