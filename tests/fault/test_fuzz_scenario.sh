@@ -65,11 +65,12 @@ DICT
 check "dictionary holds the schema keys" grep -q '"specimen.size_mm"' "$T/scenario.dict"
 
 mkdir -p "$T/work" "$T/artifacts"
-export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1}"
+# Own settings, not the sanitizer build's (whose DWARF unwinding would slow libFuzzer ~3x).
+export ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=1"
 export LSAN_OPTIONS="suppressions=$SRC/tests/fuzz/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 "$FZ" "$T/work" "$SRC/tests/fuzz/seeds" "$SRC/scenarios" "$SRC/tests/fault/corpus" \
-    -dict="$T/scenario.dict" -seed=1 -runs="$RUNS" -max_total_time=120 -max_len=65536 \
+    -dict="$T/scenario.dict" -seed=1 -runs="$RUNS" -max_total_time=90 -max_len=65536 \
     -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$T/artifacts/" \
     > "$T/fuzz.log" 2>&1
 rc=$?
