@@ -65,8 +65,9 @@ DICT
 check "dictionary holds the schema keys" grep -q '"specimen.size_mm"' "$T/scenario.dict"
 
 mkdir -p "$T/work" "$T/artifacts"
-# Own settings, not the sanitizer build's (whose DWARF unwinding would slow libFuzzer ~3x).
-export ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=1"
+# Own settings, not the sanitizer build's (whose DWARF unwinding would slow libFuzzer);
+# an allocation above -rss_limit_mb (2 GB) counts as a failure (malloc limit).
+export ASAN_OPTIONS="detect_leaks=1"
 export LSAN_OPTIONS="suppressions=$SRC/tests/fuzz/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 "$FZ" "$T/work" "$SRC/tests/fuzz/seeds" "$SRC/scenarios" "$SRC/tests/fault/corpus" \
