@@ -34,6 +34,12 @@ int lasr_study_chemistry(lasr_ctx *ctx, const lasr_scenario *s, const char *outd
 /* Build the geometry configuration of a scenario (src/couple/scene.c). */
 struct lasr_geom_config;
 void lasr_scene_geom_config(const lasr_scenario *s, struct lasr_geom_config *cfg);
+/* /provenance of an HDF5 output: the resolved scenario and the lasr version. */
+struct lasr_h5;
+int lasr_scene_write_provenance(lasr_ctx *ctx, struct lasr_h5 *h5, const lasr_scenario *s);
+/* CVODE statistics into summary.json "stats" (nst, nfe, nni, ncfn, netf, nsetups). */
+struct lasr_chem_stats;
+void lasr_scene_chem_stats(lasr_summary *sum, const struct lasr_chem_stats *st);
 /* Newton options from solver.newton_* (src/couple/scene.c). */
 struct lasr_newton_opts;
 void lasr_scene_newton_opts(const lasr_scenario *s, struct lasr_newton_opts *o);

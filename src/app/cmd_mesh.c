@@ -40,14 +40,8 @@ static int write_mesh_files(lasr_ctx *ctx, const lasr_scenario *s, const lasr_me
     if (rc != LASR_OK)
         return rc;
     rc = lasr_h5_write_mesh(ctx, h5, m, 1);
-    char *yaml = rc == LASR_OK ? lasr_scn_resolved_yaml(s) : NULL;
-    if (rc == LASR_OK && !yaml)
-        rc = lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
     if (rc == LASR_OK)
-        rc = lasr_h5_attr_str(ctx, h5, "/provenance", "scenario", yaml);
-    if (rc == LASR_OK)
-        rc = lasr_h5_attr_str(ctx, h5, "/provenance", "lasr_version", LASR_VERSION);
-    free(yaml);
+        rc = lasr_scene_write_provenance(ctx, h5, s);
     if (rc != LASR_OK) {
         lasr_h5_abort(&h5);
         return rc;

@@ -8,6 +8,7 @@
  * truncated result.h5 behind. */
 #include "couple_output.h"
 
+#include "lasr/run.h"
 #include "lasr/xdmf.h"
 
 #include <stdio.h>
@@ -33,14 +34,8 @@ int lasr_couple_output_open(lasr_ctx *ctx, lasr_couple_output *o, const char *di
     int rc = lasr_h5_create(ctx, path, &o->h5);
     if (rc == LASR_OK)
         rc = lasr_h5_write_mesh(ctx, o->h5, m, 0);
-    char *yaml = rc == LASR_OK ? lasr_scn_resolved_yaml(s) : NULL;
-    if (rc == LASR_OK && !yaml)
-        rc = lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
     if (rc == LASR_OK)
-        rc = lasr_h5_attr_str(ctx, o->h5, "/provenance", "scenario", yaml);
-    if (rc == LASR_OK)
-        rc = lasr_h5_attr_str(ctx, o->h5, "/provenance", "lasr_version", LASR_VERSION);
-    free(yaml);
+        rc = lasr_scene_write_provenance(ctx, o->h5, s);
     /* Per-step fields of floating-point noise compress poorly and slowly: store them raw. */
     if (rc == LASR_OK)
         lasr_h5_set_compression(o->h5, 0);

@@ -234,12 +234,7 @@ int lasr_run_chemistry(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
         lasr_summary_num(sum, "final.mean_dD_over_D", last[LASR_CHEM_COL_DD]);
         lasr_summary_num(sum, "final.eps_free_est", last[LASR_CHEM_COL_EPS]);
     }
-    lasr_summary_int(sum, "stats.nst", st.nst);
-    lasr_summary_int(sum, "stats.nfe", st.nfe);
-    lasr_summary_int(sum, "stats.nni", st.nni);
-    lasr_summary_int(sum, "stats.ncfn", st.ncfn);
-    lasr_summary_int(sum, "stats.netf", st.netf);
-    lasr_summary_int(sum, "stats.nsetups", st.nsetups);
+    lasr_scene_chem_stats(sum, &st);
     lasr_summary_int(sum, "stats.njev", st.njev);
     lasr_summary_int(sum, "stats.cvode_restarts", st.nreinit);
     lasr_summary_str(sum, "stats.cvode_jacobian",

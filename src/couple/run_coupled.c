@@ -357,12 +357,7 @@ static void fill_summary(coupled *c, lasr_summary *sum)
     if (c->chem) {
         lasr_chem_stats st;
         lasr_chem_get_stats(c->chem, &st);
-        lasr_summary_int(sum, "stats.nst", st.nst);
-        lasr_summary_int(sum, "stats.nfe", st.nfe);
-        lasr_summary_int(sum, "stats.nni", st.nni);
-        lasr_summary_int(sum, "stats.ncfn", st.ncfn);
-        lasr_summary_int(sum, "stats.netf", st.netf);
-        lasr_summary_int(sum, "stats.nsetups", st.nsetups);
+        lasr_scene_chem_stats(sum, &st);
     }
     lasr_summary_int(sum, "stats.coupling_steps", c->steps);
     lasr_summary_int(sum, "stats.equilibria", c->substeps);

@@ -133,14 +133,8 @@ static int write_fields(lasr_ctx *ctx, const lasr_scenario *s, const char *outdi
         rc = lasr_h5_write_f64(ctx, h5, "/steps/000000/eigenstrain", 1, d_f, eps0, "-");
     if (rc == LASR_OK)
         rc = lasr_h5_attr_f64(ctx, h5, "/steps/000000", "t_days", 0.0);
-    char *yaml = rc == LASR_OK ? lasr_scn_resolved_yaml(s) : NULL;
-    if (rc == LASR_OK && !yaml)
-        rc = lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
     if (rc == LASR_OK)
-        rc = lasr_h5_attr_str(ctx, h5, "/provenance", "scenario", yaml);
-    if (rc == LASR_OK)
-        rc = lasr_h5_attr_str(ctx, h5, "/provenance", "lasr_version", LASR_VERSION);
-    free(yaml);
+        rc = lasr_scene_write_provenance(ctx, h5, s);
     free(buf);
     if (rc != LASR_OK) {
         lasr_h5_abort(&h5);

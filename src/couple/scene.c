@@ -2,10 +2,13 @@
  * configuration (specimen, mix, placement) and the mesh, generated or read from a
  * pre-processor set (mesostructure.source, relative to the scenario file). */
 #include "lasr/run.h"
+#include "lasr/chem.h"
 #include "lasr/geom.h"
+#include "lasr/h5.h"
 #include "lasr/mech.h"
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 void lasr_scene_geom_config(const lasr_scenario *s, lasr_geom_config *cfg)
@@ -59,8 +62,37 @@ int lasr_scene_mesh(lasr_ctx *ctx, const lasr_scenario *s, lasr_timings *t, lasr
 void lasr_scene_newton_opts(const lasr_scenario *s, lasr_newton_opts *o)
 {
     lasr_newton_opts_default(o);
-    o->method = strcmp(lasr_scn_str(s, "solver.newton_method"), "full") == 0 ? LASR_NEWTON_FULL
-                                                                             : LASR_NEWTON_MODIFIED;
+    const char *meth = lasr_scn_str(s, "solver.newton_method");
+    o->method = strcmp(meth, "full") == 0 ? LASR_NEWTON_FULL
+              : strcmp(meth, "bfgs") == 0 ? LASR_NEWTON_BFGS
+                                          : LASR_NEWTON_MODIFIED;
+    o->line_search = (int)lasr_scn_int(s, "solver.newton_line_search");
+    o->ls_tol = lasr_scn_num(s, "solver.newton_ls_tol");
+    o->refactor_every = (int)lasr_scn_int(s, "solver.newton_refactor_every");
+    o->regularization = lasr_scn_num(s, "solver.newton_regularization");
+    o->bfgs_memory = (int)lasr_scn_int(s, "solver.newton_bfgs_memory");
     o->max_iter = (int)lasr_scn_int(s, "solver.newton_max_iter");
     o->rtol = lasr_scn_num(s, "solver.newton_rtol");
+}
+
+int lasr_scene_write_provenance(lasr_ctx *ctx, lasr_h5 *h5, const lasr_scenario *s)
+{
+    char *yaml = lasr_scn_resolved_yaml(s);
+    if (!yaml)
+        return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
+    int rc = lasr_h5_attr_str(ctx, h5, "/provenance", "scenario", yaml);
+    if (rc == LASR_OK)
+        rc = lasr_h5_attr_str(ctx, h5, "/provenance", "lasr_version", LASR_VERSION);
+    free(yaml);
+    return rc;
+}
+
+void lasr_scene_chem_stats(lasr_summary *sum, const lasr_chem_stats *st)
+{
+    lasr_summary_int(sum, "stats.nst", st->nst);
+    lasr_summary_int(sum, "stats.nfe", st->nfe);
+    lasr_summary_int(sum, "stats.nni", st->nni);
+    lasr_summary_int(sum, "stats.ncfn", st->ncfn);
+    lasr_summary_int(sum, "stats.netf", st->netf);
+    lasr_summary_int(sum, "stats.nsetups", st->nsetups);
 }

@@ -14,6 +14,8 @@
  */
 #include "scenario_impl.h"
 
+#include "lasr/path.h"
+
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -392,21 +394,6 @@ static int init_defaults(lasr_ctx *ctx, lasr_scenario *s)
     return LASR_OK;
 }
 
-static char *base_name(const char *path)
-{
-    const char *b = strrchr(path, '/');
-    b = b ? b + 1 : path;
-    char *n = strdup(b);
-    if (!n)
-        return NULL;
-    size_t l = strlen(n);
-    if (l > 5 && strcmp(n + l - 5, ".yaml") == 0)
-        n[l - 5] = '\0';
-    else if (l > 4 && strcmp(n + l - 4, ".yml") == 0)
-        n[l - 4] = '\0';
-    return n;
-}
-
 int lasr_scenario_load_string(lasr_ctx *ctx, const char *yaml, const char *name, int n_set,
                               char *const *set, lasr_scenario **out)
 {
@@ -415,7 +402,7 @@ int lasr_scenario_load_string(lasr_ctx *ctx, const char *yaml, const char *name,
     if (!s)
         return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
     s->path = strdup(name);
-    s->name = base_name(name);
+    s->name = lasr_path_stem(name);
     int rc = (s->path && s->name) ? init_defaults(ctx, s) : lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
     size_t len = strlen(yaml);
     yaml_document_t doc;

@@ -3,6 +3,7 @@
  * tuples of `list`, times the seeds (innermost).  Each variant is a list of
  * "KEY=VALUE" overrides of the base scenario, the --set mechanism of `lasr run`, so a
  * variant is validated exactly like `lasr run BASE --set ...` would be. */
+#include "lasr/path.h"
 #include "lasr/sweep.h"
 
 #include <errno.h>
@@ -609,26 +610,12 @@ static int check_cli(lasr_ctx *ctx, const lasr_sweep *sw, int n_cli, char *const
     return LASR_OK;
 }
 
-static char *base_name(const char *path)
-{
-    const char *b = strrchr(path, '/');
-    char *n = strdup(b ? b + 1 : path);
-    if (!n)
-        return NULL;
-    size_t l = strlen(n);
-    if (l > 5 && strcmp(n + l - 5, ".yaml") == 0)
-        n[l - 5] = '\0';
-    else if (l > 4 && strcmp(n + l - 4, ".yml") == 0)
-        n[l - 4] = '\0';
-    return n;
-}
-
 int lasr_sweep_load_string(lasr_ctx *ctx, const char *yaml, const char *name, int n_cli,
                            char *const *cli_set, int check_base, lasr_sweep **out)
 {
     *out = NULL;
     lasr_sweep *sw = calloc(1, sizeof *sw);
-    if (!sw || !(sw->path = strdup(name)) || !(sw->name = base_name(name))) {
+    if (!sw || !(sw->path = strdup(name)) || !(sw->name = lasr_path_stem(name))) {
         lasr_sweep_destroy(&sw);
         return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
     }
