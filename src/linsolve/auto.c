@@ -8,9 +8,9 @@
  *        20      0.25      0.3      ≈ 0.5    (all below 5 ms)
  *       100      1.0       0.7      ≈ 0.7    (all below 20 ms)
  *      1000     12        14        4
- *     10000     73       135       69        (KLU 411 s vs 5.6 s; KLU ran with more
- *                                              competing load, toolchain.md's idle-machine
- *                                              KLU 169 s would give 30×)
+ *     10000     53        65       16        (KLU 299 s of single-thread CPU vs
+ *                                              CHOLMOD 5.6 s wall; toolchain.md's KLU
+ *                                              169 s would give 30×)
  * At 50 000 nodes KLU was not run (extrapolated from the growth 10³ → 10⁴: hours and
  * > 10 GB); CHOLMOD factors it in 439 s here under a load of 10 on 2 cores
  * (toolchain.md: 132 s on an idle machine).  KLU is a left-looking LU without BLAS-3
