@@ -131,8 +131,14 @@ int lasr_mech_specimen_strain(lasr_ctx *ctx, const lasr_mesh *m, const double *q
 
 /* FULL: the law's tangent is assembled and factorized at every iteration.
  * MODIFIED: the elastic stiffness (law->ops->elastic_moduli) is factorized once and the
- * factorization kept over iterations and steps (until the set of fixed DOFs changes). */
-typedef enum { LASR_NEWTON_FULL = 0, LASR_NEWTON_MODIFIED = 1 } lasr_newton_method;
+ * factorization kept over iterations and steps (until the set of fixed DOFs changes);
+ * with refactor_every = k > 0 the law's tangent is factorized instead at the first
+ * iteration of every call and every k iterations after.
+ * BFGS: the kept factorization of MODIFIED (elastic, or the tangent with refactor_every)
+ * as the initial inverse, improved within a call by the inverse BFGS update of the
+ * correction/residual-change pairs (limited memory, bfgs_memory pairs; Matthies & Strang
+ * 1979, Int. J. Numer. Meth. Eng. 14:1613). */
+typedef enum { LASR_NEWTON_FULL = 0, LASR_NEWTON_MODIFIED = 1, LASR_NEWTON_BFGS = 2 } lasr_newton_method;
 
 typedef struct lasr_newton_opts {
     lasr_newton_method method;
@@ -140,9 +146,17 @@ typedef struct lasr_newton_opts {
     double rtol;    /* residual: ‖R‖ ≤ rtol · max(‖R_0‖, ‖f_ext‖, ‖reactions‖) */
     double atol;    /* residual floor, N */
     double etol;    /* energy: |Δq_k·R_{k−1}| ≤ etol · |Δq_1·R_0| */
+    /* Additions (issue 6). */
+    int line_search;     /* extra residual evaluations of the line search per iteration (0 = off) */
+    double ls_tol;       /* line search accepts s when |G(s)| ≤ ls_tol |G(0)|, G(s) = Δq·R(q + sΔq) */
+    int refactor_every;  /* MODIFIED/BFGS: factorize the law's tangent every k iterations (0 = elastic, kept) */
+    double regularization; /* fraction β of the elastic moduli added to the law's tangent when it is factorized */
+    int bfgs_memory;     /* BFGS: correction pairs kept */
 } lasr_newton_opts;
 
-/* method MODIFIED, max_iter 50, rtol 1e-8, atol 1e-10 N, etol 1e-16. */
+/* method BFGS, max_iter 50, rtol 1e-8, atol 1e-10 N, etol 1e-16, line_search 4,
+ * ls_tol 0.5, refactor_every 0, regularization 0, bfgs_memory 30 (the values measured
+ * fastest on the ASR scenes, BENCHMARKS.md, issue 6). */
 void lasr_newton_opts_default(lasr_newton_opts *o);
 
 /* The outcome of a call, separate from errors (status). */
@@ -155,6 +169,9 @@ typedef struct lasr_newton_stats {
     double last_reference;    /* the reference force of the relative criterion, N */
     double max_residual;      /* largest end-of-call ‖R‖ so far, N */
     double t_assembly, t_factor, t_solve; /* seconds */
+    int64_t evaluations;      /* facet-law batches (residual evaluations), line search included */
+    int64_t line_searches;    /* iterations whose step length was not 1 */
+    int64_t bfgs_updates, bfgs_skipped; /* pairs stored / rejected for non-positive curvature */
 } lasr_newton_stats;
 
 typedef struct lasr_newton lasr_newton;

@@ -62,8 +62,15 @@ int lasr_scene_mesh(lasr_ctx *ctx, const lasr_scenario *s, lasr_timings *t, lasr
 void lasr_scene_newton_opts(const lasr_scenario *s, lasr_newton_opts *o)
 {
     lasr_newton_opts_default(o);
-    o->method = strcmp(lasr_scn_str(s, "solver.newton_method"), "full") == 0 ? LASR_NEWTON_FULL
-                                                                             : LASR_NEWTON_MODIFIED;
+    const char *meth = lasr_scn_str(s, "solver.newton_method");
+    o->method = strcmp(meth, "full") == 0 ? LASR_NEWTON_FULL
+              : strcmp(meth, "bfgs") == 0 ? LASR_NEWTON_BFGS
+                                          : LASR_NEWTON_MODIFIED;
+    o->line_search = (int)lasr_scn_int(s, "solver.newton_line_search");
+    o->ls_tol = lasr_scn_num(s, "solver.newton_ls_tol");
+    o->refactor_every = (int)lasr_scn_int(s, "solver.newton_refactor_every");
+    o->regularization = lasr_scn_num(s, "solver.newton_regularization");
+    o->bfgs_memory = (int)lasr_scn_int(s, "solver.newton_bfgs_memory");
     o->max_iter = (int)lasr_scn_int(s, "solver.newton_max_iter");
     o->rtol = lasr_scn_num(s, "solver.newton_rtol");
 }

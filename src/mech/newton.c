@@ -36,9 +36,13 @@ struct lasr_newton {
     lasr_linsolve *ls;
     lasr_csc K;
     double *eps[3], *sig[3];
-    double *tangent;           /* [9 nf], FULL only */
+    double *tangent;           /* [9 nf], when the law's tangent is ever factorized */
     double *hist_old, *hist_new; /* n_hist > 0 only */
     double *fint, *R, *dq;
+    double *q0, *R0;           /* line search: start point and its residual */
+    double *S, *Y, *rho;       /* BFGS pairs: S[i] = s_i Δq_i, Y[i] = R_before − R_after, rho = 1/S·Y */
+    int n_pairs, head;         /* pairs stored; index of the oldest */
+    double *alpha_ls;          /* [bfgs_memory] two-loop coefficients */
     int analyzed, factor_valid;
     const lasr_bc *bc_seen;
     int64_t bc_version;
@@ -47,11 +51,24 @@ struct lasr_newton {
 
 void lasr_newton_opts_default(lasr_newton_opts *o)
 {
-    o->method = LASR_NEWTON_MODIFIED;
+    o->method = LASR_NEWTON_BFGS;
     o->max_iter = 50;
     o->rtol = 1e-8;
     o->atol = 1e-10;
     o->etol = 1e-16;
+    o->line_search = 4;
+    o->ls_tol = 0.5;
+    o->refactor_every = 0;
+    o->regularization = 0;
+    o->bfgs_memory = 30;
+}
+
+/* Does iteration k (0-based) factorize the law's tangent (rather than keep a factorization)? */
+static int tangent_at(const lasr_newton_opts *o, int k)
+{
+    if (o->method == LASR_NEWTON_FULL)
+        return 1;
+    return o->refactor_every > 0 && k % o->refactor_every == 0;
 }
 
 int lasr_newton_create(lasr_ctx *ctx, const lasr_mech *me, const lasr_facet_law *law,
@@ -62,6 +79,14 @@ int lasr_newton_create(lasr_ctx *ctx, const lasr_mech *me, const lasr_facet_law 
     if (o->max_iter < 1 || !(o->rtol >= 0) || !(o->atol >= 0) || !(o->etol >= 0))
         return lasr_error(ctx, LASR_ERR_INPUT, "newton: invalid options (max_iter %d, rtol %g, atol %g, etol %g)",
                           o->max_iter, o->rtol, o->atol, o->etol);
+    if (o->method < LASR_NEWTON_FULL || o->method > LASR_NEWTON_BFGS || o->line_search < 0 ||
+        !(o->ls_tol > 0 && o->ls_tol < 1) || o->refactor_every < 0 || !(o->regularization >= 0) ||
+        (o->method == LASR_NEWTON_BFGS && o->bfgs_memory < 1))
+        return lasr_error(ctx, LASR_ERR_INPUT,
+                          "newton: invalid options (method %d, line_search %d, ls_tol %g, refactor_every %d, "
+                          "regularization %g, bfgs_memory %d)",
+                          (int)o->method, o->line_search, o->ls_tol, o->refactor_every, o->regularization,
+                          o->bfgs_memory);
     lasr_newton *nt = calloc(1, sizeof *nt);
     if (!nt)
         return lasr_error(ctx, LASR_ERR_NOMEM, "newton: out of memory");
@@ -85,8 +110,19 @@ int lasr_newton_create(lasr_ctx *ctx, const lasr_mech *me, const lasr_facet_law 
         nt->sig[k] = calloc(nf, sizeof(double));
         bad |= !nt->eps[k] || !nt->sig[k];
     }
-    if (o->method == LASR_NEWTON_FULL)
+    if (o->method == LASR_NEWTON_FULL || o->refactor_every > 0)
         bad |= !(nt->tangent = malloc(9 * nf * sizeof(double)));
+    bad |= !(nt->q0 = malloc(nd * sizeof(double)));
+    if (o->line_search > 0 || o->method == LASR_NEWTON_BFGS)
+        bad |= !(nt->R0 = malloc(nd * sizeof(double)));
+    if (o->method == LASR_NEWTON_BFGS) {
+        size_t mm = (size_t)o->bfgs_memory;
+        nt->S = malloc(mm * nd * sizeof(double));
+        nt->Y = malloc(mm * nd * sizeof(double));
+        nt->rho = malloc(mm * sizeof(double));
+        nt->alpha_ls = malloc(mm * sizeof(double));
+        bad |= !nt->S || !nt->Y || !nt->rho || !nt->alpha_ls;
+    }
     if (law->ops->n_hist > 0) {
         size_t nh = (size_t)law->ops->n_hist * nf;
         nt->hist_old = malloc(nh * sizeof(double));
@@ -127,6 +163,12 @@ void lasr_newton_destroy(lasr_newton **np)
     free(nt->fint);
     free(nt->R);
     free(nt->dq);
+    free(nt->q0);
+    free(nt->R0);
+    free(nt->S);
+    free(nt->Y);
+    free(nt->rho);
+    free(nt->alpha_ls);
     free(nt);
     *np = NULL;
 }
@@ -197,6 +239,7 @@ static int evaluate(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const dou
         .hist_stride = nt->nf,
     };
     int st = nt->law.ops->eval(nt->law.params, &b);
+    nt->st.evaluations++;
     if (st < 0)
         return lasr_error(ctx, st, "newton: facet law %s failed", nt->law.ops->name);
     if (st > 0)
@@ -232,11 +275,20 @@ static int evaluate(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const dou
 static int factorize(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, int use_tangent)
 {
     double t0 = lasr_wtime();
+    double EN, ET;
+    nt->law.ops->elastic_moduli(nt->law.params, &EN, &ET);
     if (use_tangent) {
+        /* Regularization: β times the elastic moduli on the diagonal of every facet's D, so
+         * that a fully cracked facet (secant 0) keeps a little stiffness. */
+        const double beta = nt->o.regularization;
+        if (beta > 0)
+            for (int64_t f = 0; f < nt->nf; f++) {
+                nt->tangent[0 * nt->nf + f] += beta * EN;
+                nt->tangent[4 * nt->nf + f] += beta * ET;
+                nt->tangent[8 * nt->nf + f] += beta * ET;
+            }
         lasr_mech_assemble(nt->me, nt->tangent, 0, 0, nt->K.val);
     } else {
-        double EN, ET;
-        nt->law.ops->elastic_moduli(nt->law.params, &EN, &ET);
         lasr_mech_assemble(nt->me, NULL, EN, ET, nt->K.val);
     }
     add_spring_stiffness(bc, &nt->K);
@@ -272,6 +324,168 @@ static int factorize(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, int use_
     return LASR_OK;
 }
 
+/* Σ a·b over the free DOFs. */
+static double dot_free(const lasr_bc *bc, int64_t n, const double *a, const double *b)
+{
+    double s = 0;
+    for (int64_t d = 0; d < n; d++)
+        if (!lasr_bc_is_fixed(bc, d))
+            s += a[d] * b[d];
+    return s;
+}
+
+/* The correction dq = H R: the kept factorization (H = K⁻¹), with BFGS the two-loop
+ * recursion over the stored pairs around it (H = the inverse BFGS update of K⁻¹). */
+static int direction(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc)
+{
+    const int64_t n = nt->ndof;
+    const int m = nt->o.bfgs_memory;
+    const double *rhs = nt->R;
+    double *w = nt->q0; /* free before the line search copies q there */
+    if (nt->n_pairs > 0) {
+        memcpy(w, nt->R, (size_t)n * sizeof(double));
+        for (int c = nt->n_pairs - 1; c >= 0; c--) {
+            int i = (nt->head + c) % m;
+            const double *Si = nt->S + (size_t)i * (size_t)n, *Yi = nt->Y + (size_t)i * (size_t)n;
+            double a = nt->rho[i] * dot_free(bc, n, Si, w);
+            nt->alpha_ls[i] = a;
+            for (int64_t d = 0; d < n; d++)
+                w[d] -= a * Yi[d];
+        }
+        rhs = w;
+    }
+    double t0 = lasr_wtime();
+    int st = lasr_linsolve_solve(ctx, nt->ls, rhs, nt->dq);
+    nt->st.t_solve += lasr_wtime() - t0;
+    if (st)
+        return st < 0 ? st : lasr_error(ctx, LASR_ERR_NUMERIC, "newton: linear solve failed");
+    nt->st.solves++;
+    for (int c = 0; c < nt->n_pairs; c++) {
+        int i = (nt->head + c) % m;
+        const double *Si = nt->S + (size_t)i * (size_t)n, *Yi = nt->Y + (size_t)i * (size_t)n;
+        double b = nt->rho[i] * dot_free(bc, n, Yi, nt->dq);
+        for (int64_t d = 0; d < n; d++)
+            nt->dq[d] += (nt->alpha_ls[i] - b) * Si[d];
+    }
+    return LASR_OK;
+}
+
+/* Store the pair (q − q0, R0 − R) if its curvature is positive (else H would lose
+ * positive definiteness: a softening direction), dropping the oldest when full. */
+static void bfgs_update(lasr_newton *nt, const lasr_bc *bc, const double *q)
+{
+    const int64_t n = nt->ndof;
+    const int m = nt->o.bfgs_memory;
+    int slot = nt->n_pairs < m ? (nt->head + nt->n_pairs) % m : nt->head;
+    double *Si = nt->S + (size_t)slot * (size_t)n, *Yi = nt->Y + (size_t)slot * (size_t)n;
+    double sy = 0, ss = 0, yy = 0;
+    for (int64_t d = 0; d < n; d++) {
+        if (lasr_bc_is_fixed(bc, d)) {
+            Si[d] = Yi[d] = 0;
+            continue;
+        }
+        Si[d] = q[d] - nt->q0[d];
+        Yi[d] = nt->R0[d] - nt->R[d];
+        sy += Si[d] * Yi[d];
+        ss += Si[d] * Si[d];
+        yy += Yi[d] * Yi[d];
+    }
+    /* 1e-10: curvature below that relative size is round-off or a softening mode */
+    if (!(sy > 1e-10 * sqrt(ss * yy))) {
+        nt->st.bfgs_skipped++;
+        return;
+    }
+    nt->rho[slot] = 1.0 / sy;
+    if (nt->n_pairs < m)
+        nt->n_pairs++;
+    else
+        nt->head = (nt->head + 1) % m;
+    nt->st.bfgs_updates++;
+}
+
+/* q = q0 + s dq, evaluated; returns G(s) = dq·R(q) in *G. */
+static int eval_at(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const double *eps0_N, double *q,
+                   double s, int want_tangent, double *G, double *r, double *reac, double *ffac)
+{
+    for (int64_t d = 0; d < nt->ndof; d++)
+        if (!lasr_bc_is_fixed(bc, d))
+            q[d] = nt->q0[d] + s * nt->dq[d];
+    int st = evaluate(ctx, nt, bc, q, eps0_N, want_tangent, r, reac, ffac);
+    if (st)
+        return st;
+    *G = dot_free(bc, nt->ndof, nt->dq, nt->R);
+    return LASR_OK;
+}
+
+/* Line search along dq for a root of G(s) = dq·R(q0 + s dq), the directional derivative of
+ * minus the incremental energy (the facet work): from s = 1, while |G(s)| > ls_tol G(0),
+ * secant extrapolation (s ≤ 8) as long as G > 0, then safeguarded regula falsi inside the
+ * bracket; at most o.line_search extra evaluations, and the state at the evaluated s with the
+ * smallest |G| is kept (re-evaluated if it was not the last).  G(0) ≤ 0 (not a descent
+ * direction, e.g. a non-symmetric consistent tangent) takes the full step. */
+static int line_search(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const double *eps0_N,
+                       double *q, int want_tangent, double G0, double *s_out, double *r, double *reac,
+                       double *ffac)
+{
+    const double s_max = 8.0; /* beyond 8 full corrections the direction is not worth following */
+    double G;
+    int st = eval_at(ctx, nt, bc, eps0_N, q, 1.0, want_tangent, &G, r, reac, ffac);
+    *s_out = 1.0;
+    if (st || nt->o.line_search == 0 || !(G0 > 0) || fabs(G) <= nt->o.ls_tol * G0)
+        return st;
+    double sl = 0, Gl = G0, sp = 0, Gp = G0, sh = 0, Gh = 0, s = 1.0;
+    int have_h = 0;
+    double best_s = 1.0, best_G = fabs(G);
+    if (G > 0) {
+        sl = 1.0;
+        Gl = G;
+    } else {
+        sh = 1.0;
+        Gh = G;
+        have_h = 1;
+    }
+    for (int j = 0; j < nt->o.line_search && fabs(G) > nt->o.ls_tol * G0; j++) {
+        double sn;
+        if (have_h) {
+            double w = sh - sl;
+            sn = sl + w * Gl / (Gl - Gh);
+            /* 0.1: keep the new point off the bracket ends (regula falsi stagnation) */
+            sn = fmin(fmax(sn, sl + 0.1 * w), sh - 0.1 * w);
+        } else {
+            if (sl >= s_max)
+                break;
+            sn = Gp > Gl ? sl + (sl - sp) * Gl / (Gp - Gl) : 2.0 * sl;
+            sn = fmin(fmin(sn, 4.0 * sl), s_max);
+        }
+        st = eval_at(ctx, nt, bc, eps0_N, q, sn, want_tangent, &G, r, reac, ffac);
+        if (st)
+            return st;
+        s = sn;
+        if (fabs(G) < best_G) {
+            best_G = fabs(G);
+            best_s = s;
+        }
+        if (G > 0) {
+            sp = sl;
+            Gp = Gl;
+            sl = s;
+            Gl = G;
+        } else {
+            sh = s;
+            Gh = G;
+            have_h = 1;
+        }
+    }
+    if (best_s != s) {
+        st = eval_at(ctx, nt, bc, eps0_N, q, best_s, want_tangent, &G, r, reac, ffac);
+        s = best_s;
+    }
+    *s_out = s;
+    if (s != 1.0)
+        nt->st.line_searches++;
+    return st;
+}
+
 int lasr_newton_solve(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const double *eps0_N,
                       double *q, lasr_newton_outcome *outcome)
 {
@@ -289,51 +503,60 @@ int lasr_newton_solve(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const d
     for (int64_t d = 0; d < nt->ndof; d++)
         if (lasr_bc_is_fixed(bc, d))
             q[d] = lasr_bc_value(bc, d);
-    const int full = nt->o.method == LASR_NEWTON_FULL;
+    const lasr_newton_opts *o = &nt->o;
+    const int bfgs = o->method == LASR_NEWTON_BFGS;
+    const int64_t nd = nt->ndof;
+    nt->n_pairs = nt->head = 0;
     const double *fe = lasr_bc_force(bc);
     double fext = 0;
-    for (int64_t d = 0; d < nt->ndof; d++)
+    for (int64_t d = 0; d < nd; d++)
         if (!lasr_bc_is_fixed(bc, d))
             fext += fe[d] * fe[d];
     fext = sqrt(fext);
 
     double r, reac, ffac;
-    if ((st = evaluate(ctx, nt, bc, q, eps0_N, full, &r, &reac, &ffac)))
+    if ((st = evaluate(ctx, nt, bc, q, eps0_N, tangent_at(o, 0), &r, &reac, &ffac)))
         return st;
     const double r0 = r;
     double ref = fmax(fmax(r0, ffac), fmax(fext, reac));
     double e1 = 0;
     int k = 0;
-    int conv = r <= fmax(nt->o.rtol * ref, nt->o.atol);
-    while (!conv && k < nt->o.max_iter) {
-        if (full || !nt->factor_valid)
-            if ((st = factorize(ctx, nt, bc, full)))
+    int conv = r <= fmax(o->rtol * ref, o->atol);
+    while (!conv && k < o->max_iter) {
+        const int tan_now = tangent_at(o, k);
+        if (tan_now || !nt->factor_valid) {
+            if ((st = factorize(ctx, nt, bc, tan_now)))
                 return st;
-        double t0 = lasr_wtime();
-        st = lasr_linsolve_solve(ctx, nt->ls, nt->R, nt->dq);
-        nt->st.t_solve += lasr_wtime() - t0;
-        if (st)
-            return st < 0 ? st : lasr_error(ctx, LASR_ERR_NUMERIC, "newton: linear solve failed");
-        nt->st.solves++;
-        k++;
-        double e = 0;
-        for (int64_t d = 0; d < nt->ndof; d++) {
-            if (lasr_bc_is_fixed(bc, d))
-                continue;
-            if (!isfinite(nt->dq[d]))
-                return lasr_error(ctx, LASR_ERR_NUMERIC,
-                                  "newton: non-finite correction at DOF %lld (iteration %d)",
-                                  (long long)d, k);
-            e += nt->dq[d] * nt->R[d];
-            q[d] += nt->dq[d];
+            nt->n_pairs = nt->head = 0; /* pairs refer to the previous matrix */
         }
-        e = fabs(e);
+        if ((st = direction(ctx, nt, bc)))
+            return st;
+        k++;
+        for (int64_t d = 0; d < nd; d++)
+            if (!lasr_bc_is_fixed(bc, d) && !isfinite(nt->dq[d]))
+                return lasr_error(ctx, LASR_ERR_NUMERIC,
+                                  "newton: non-finite correction at DOF %lld (iteration %d)", (long long)d, k);
+        const double G0 = dot_free(bc, nd, nt->dq, nt->R);
+        memcpy(nt->q0, q, (size_t)nd * sizeof(double));
+        if (nt->R0)
+            memcpy(nt->R0, nt->R, (size_t)nd * sizeof(double));
+        double step;
+        if (o->line_search > 0) {
+            st = line_search(ctx, nt, bc, eps0_N, q, tangent_at(o, k), G0, &step, &r, &reac, &ffac);
+        } else {
+            double G;
+            step = 1.0;
+            st = eval_at(ctx, nt, bc, eps0_N, q, 1.0, tangent_at(o, k), &G, &r, &reac, &ffac);
+        }
+        if (st)
+            return st;
+        const double e = fabs(step * G0);
         if (k == 1)
             e1 = e;
-        if ((st = evaluate(ctx, nt, bc, q, eps0_N, full, &r, &reac, &ffac)))
-            return st;
+        if (bfgs)
+            bfgs_update(nt, bc, q);
         ref = fmax(fmax(r0, ffac), fmax(fext, reac));
-        conv = r <= fmax(nt->o.rtol * ref, nt->o.atol) || (k > 1 && e <= nt->o.etol * e1);
+        conv = r <= fmax(o->rtol * ref, o->atol) || (k > 1 && e <= o->etol * e1);
     }
     nt->st.iterations += k;
     nt->st.last_iterations = k;
