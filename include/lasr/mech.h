@@ -154,7 +154,7 @@ typedef struct lasr_newton_opts {
     int bfgs_memory;     /* BFGS: correction pairs kept */
 } lasr_newton_opts;
 
-/* method BFGS, max_iter 50, rtol 1e-8, atol 1e-10 N, etol 1e-16, line_search 4,
+/* method BFGS, max_iter 200, rtol 1e-8, atol 1e-10 N, etol 1e-16, line_search 4,
  * ls_tol 0.5, refactor_every 0, regularization 0, bfgs_memory 30 (the values measured
  * fastest on the ASR scenes, BENCHMARKS.md, issue 6). */
 void lasr_newton_opts_default(lasr_newton_opts *o);

@@ -63,6 +63,7 @@ typedef struct coupled {
     lasr_mech *me;
     lasr_scene_law law;
     double crack_w;         /* output.crack_opening_mm: a facet opened wider is cracked */
+    double rtol;            /* solver.newton_rtol (for the failure message) */
     double *w_mag;          /* [n_facets] crack opening magnitude (ldpm only) */
     lasr_newton *nt;
     lasr_bc *bc;
@@ -174,6 +175,7 @@ static int setup_mechanics(lasr_ctx *ctx, const lasr_scenario *s, coupled *c)
         return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
     lasr_newton_opts o;
     lasr_scene_newton_opts(s, &o);
+    c->rtol = o.rtol;
     int kind = lasr_linsolve_kind_parse(lasr_scn_str(s, "solver.linear"));
     rc = lasr_newton_create(ctx, c->me, &c->law.law, (lasr_linsolve_kind)kind, &o, &c->nt);
     if (rc)
@@ -231,44 +233,58 @@ static double update_eigenstrain(coupled *c)
     return dmax;
 }
 
-/* Equilibrium at eigenstrain c->eps0 from the last converged state, cutting the increment
- * into 2, 4, ... sub-increments when Newton fails; *used (may be NULL) returns how many
- * sub-increments it took. */
+/* Equilibrium at eigenstrain c->eps0 from the last converged state, by continuation in the
+ * eigenstrain increment: eps0_try = eps0_last + w (eps0 − eps0_last), w from 0 to 1 in
+ * sub-increments h.  A converged sub-increment is committed and kept (the facet history
+ * moves with it) and the next h doubles (up to what is left); a failed one is retried from
+ * the last committed sub-state with h halved.  Failure once h < 1/max_sub.  *used (may be
+ * NULL) returns the number of sub-increments of the smallest size reached, 1/h_min. */
 static int equilibrate(lasr_ctx *ctx, coupled *c, int max_sub, double t, int *used)
 {
     const lasr_mesh *m = c->mesh;
     int64_t ndof = lasr_mech_ndof(c->me), nf = m->n_facets;
-    for (int nsub = 1; nsub <= max_sub; nsub *= 2) {
-        memcpy(c->q, c->q_last, (size_t)ndof * sizeof(double));
-        int ok = 1;
-        for (int k = 1; k <= nsub && ok; k++) {
-            double w = (double)k / nsub;
-            for (int64_t f = 0; f < nf; f++)
-                c->eps0_try[f] = (1.0 - w) * c->eps0_last[f] + w * c->eps0[f];
-            lasr_newton_outcome out;
-            int rc = lasr_newton_solve(ctx, c->nt, c->bc, c->eps0_try, c->q, &out);
-            if (rc < 0)
-                return rc;
-            if (rc > 0 || out != LASR_NEWTON_CONVERGED) {
-                lasr_error_clear(ctx);
-                ok = 0;
-                break;
-            }
+    double w_done = 0.0, h = 1.0, h_min = 1.0;
+    /* q_last holds the last committed sub-state while the step is under way */
+    memcpy(c->q, c->q_last, (size_t)ndof * sizeof(double));
+    const double h_floor = 1.0 / max_sub;
+    while (w_done < 1.0) {
+        double w = fmin(1.0, w_done + h);
+        /* w within round-off of 1 is 1 */
+        if (1.0 - w < 1e-12)
+            w = 1.0;
+        for (int64_t f = 0; f < nf; f++)
+            c->eps0_try[f] = (1.0 - w) * c->eps0_last[f] + w * c->eps0[f];
+        lasr_newton_outcome out;
+        int rc = lasr_newton_solve(ctx, c->nt, c->bc, c->eps0_try, c->q, &out);
+        if (rc < 0)
+            return rc;
+        if (rc == 0 && out == LASR_NEWTON_CONVERGED) {
             lasr_newton_commit(c->nt);
             c->substeps++;
-        }
-        if (ok) {
-            if (used)
-                *used = nsub;
             memcpy(c->q_last, c->q, (size_t)ndof * sizeof(double));
-            memcpy(c->eps0_last, c->eps0, (size_t)nf * sizeof(double));
-            return LASR_OK;
+            w_done = w;
+            h = fmin(2.0 * h, 1.0);
+            continue;
         }
+        lasr_error_clear(ctx);
+        memcpy(c->q, c->q_last, (size_t)ndof * sizeof(double));
+        if (h * 0.5 < h_floor * (1.0 - 1e-12)) {
+            const lasr_newton_stats *ns = lasr_newton_get_stats(c->nt);
+            return lasr_error(ctx, LASR_ERR_NUMERIC,
+                              "equilibrium not found at t = %.6g days: with the eigenstrain increment cut to "
+                              "1/%d (coupling.max_substeps), %.3g of it applied, Newton stopped after %d iterations "
+                              "at residual %.3g N against the tolerance %.3g N (solver.newton_max_iter, "
+                              "solver.newton_rtol); the outputs end at the last output time",
+                              t, max_sub, w_done, ns->last_iterations, ns->last_residual,
+                              ns->last_reference * c->rtol);
+        }
+        h *= 0.5;
+        h_min = fmin(h_min, h);
     }
-    return lasr_error(ctx, LASR_ERR_NUMERIC,
-                      "equilibrium not found at t = %.6g days even with the eigenstrain increment cut "
-                      "into %d sub-increments (coupling.max_substeps)",
-                      t, max_sub);
+    if (used)
+        *used = (int)lround(1.0 / h_min);
+    memcpy(c->eps0_last, c->eps0, (size_t)nf * sizeof(double));
+    return LASR_OK;
 }
 
 /* Crack opening magnitudes of the last equilibrium into c->w_mag; the fraction of facets

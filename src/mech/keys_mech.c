@@ -36,7 +36,7 @@ const lasr_key_def lasr_keys_mech[] = {
      "fraction of the elastic facet moduli added to the facet-law tangent when it is factorized"},
     {"solver.newton_bfgs_memory", LASR_T_INT, "30", 1, 1000, 0, "-", NULL,
      "bfgs: correction pairs kept (limited memory)"},
-    {"solver.newton_max_iter", LASR_T_INT, "50", 1, 100000, 0, "-", NULL,
+    {"solver.newton_max_iter", LASR_T_INT, "200", 1, 100000, 0, "-", NULL,
      "Newton iterations (linear solves) per equilibrium"},
     {"solver.newton_rtol", LASR_T_DOUBLE, "1e-8", 1e-15, 1e-1, 0, "-", NULL,
      "Newton residual tolerance relative to the force scale (loads or reactions)"},

@@ -52,7 +52,7 @@ struct lasr_newton {
 void lasr_newton_opts_default(lasr_newton_opts *o)
 {
     o->method = LASR_NEWTON_BFGS;
-    o->max_iter = 50;
+    o->max_iter = 200;
     o->rtol = 1e-8;
     o->atol = 1e-10;
     o->etol = 1e-16;
