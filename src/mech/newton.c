@@ -18,7 +18,20 @@
  * and k n nᵀ to the particle's diagonal block.
  * FULL assembles the law's tangent and refactorizes every iteration; MODIFIED factorizes the
  * elastic stiffness once and keeps the factorization across iterations and calls until the
- * set of fixed DOFs changes.  For the elastic law both converge after one iteration.
+ * set of fixed DOFs changes (with refactor_every = k: the law's tangent at the start of each
+ * call and every k iterations, plus regularization β·(E_N, E_T, E_T) on each facet's D).
+ * BFGS keeps the MODIFIED factorization as H_0 = K_0⁻¹ and within a call applies the
+ * limited-memory inverse BFGS update of the pairs s = q_k − q_{k−1}, y = R_{k−1} − R_k
+ * (two-loop recursion: Nocedal & Wright, Numerical Optimization, Alg. 7.4; its use with a
+ * kept stiffness and a line search in FE: Matthies & Strang 1979); a pair with s·y ≤ 0 (a
+ * softening direction) is skipped, so H stays positive definite.  The memory is cleared at
+ * each call and each refactorization.  Through ASR cracking the secant stiffness of the
+ * cracked facets drops to near zero, so the elastic K_0 overestimates the stiffness of a few
+ * modes; BFGS learns exactly those modes from the residual changes, at no factorization.
+ * Line search (o.line_search > 0): along Δq, G(s) = Δq·R(q + sΔq) is minus the derivative
+ * of the incremental energy; s = 1 is accepted when |G(1)| ≤ ls_tol·G(0), otherwise secant
+ * extrapolation / safeguarded regula falsi for a root of G (line_search()).
+ * For the elastic law every method converges after one iteration (G(1) = 0).
  * The linear-solver layer checks status and rcond; a failed factorization or a non-finite
  * residual is LASR_ERR_NUMERIC, never a NaN in the results.
  */
