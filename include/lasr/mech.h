@@ -155,7 +155,7 @@ typedef struct lasr_newton_opts {
 } lasr_newton_opts;
 
 /* method BFGS, max_iter 200, rtol 1e-8, atol 1e-10 N, etol 1e-16, line_search 4,
- * ls_tol 0.5, refactor_every 0, regularization 0, bfgs_memory 30 (the values measured
+ * ls_tol 0.5, refactor_every 20, regularization 0, bfgs_memory 30 (the values measured
  * fastest on the ASR scenes, BENCHMARKS.md, issue 6). */
 void lasr_newton_opts_default(lasr_newton_opts *o);
 
@@ -167,7 +167,8 @@ typedef struct lasr_newton_stats {
     int last_iterations;
     double last_residual;     /* ‖R‖ at the end of the last call, N */
     double last_reference;    /* the reference force of the relative criterion, N */
-    double max_residual;      /* largest end-of-call ‖R‖ so far, N */
+    double max_residual;      /* largest end-of-call ‖R‖ of the converged calls so far, N
+                                 (a call that did not converge is reported by its outcome) */
     double t_assembly, t_factor, t_solve; /* seconds */
     int64_t evaluations;      /* facet-law batches (residual evaluations), line search included */
     int64_t line_searches;    /* iterations whose step length was not 1 */

@@ -29,7 +29,7 @@ const lasr_key_def lasr_keys_mech[] = {
      "extra residual evaluations of the line search on G(s) = dq.R(q + s dq) per iteration (0 = off)"},
     {"solver.newton_ls_tol", LASR_T_DOUBLE, "0.5", 1e-3, 0.999, 0, "-", NULL,
      "line search accepts the step length s when |G(s)| <= newton_ls_tol |G(0)|"},
-    {"solver.newton_refactor_every", LASR_T_INT, "0", 0, 100000, 0, "-", NULL,
+    {"solver.newton_refactor_every", LASR_T_INT, "20", 0, 100000, 0, "-", NULL,
      "modified/bfgs: factorize the facet-law tangent at the start of each equilibrium and every k "
      "iterations (0 = the elastic stiffness, factorized once)"},
     {"solver.newton_regularization", LASR_T_DOUBLE, "0", 0, 1, 0, "-", NULL,

@@ -57,6 +57,7 @@ struct lasr_newton {
     int n_pairs, head;         /* pairs stored; index of the oldest */
     double *alpha_ls;          /* [bfgs_memory] two-loop coefficients */
     int analyzed, factor_valid;
+    int prev_iters;            /* iterations of the previous call (refactor_every rule) */
     const lasr_bc *bc_seen;
     int64_t bc_version;
     lasr_newton_stats st;
@@ -71,17 +72,24 @@ void lasr_newton_opts_default(lasr_newton_opts *o)
     o->etol = 1e-16;
     o->line_search = 4;
     o->ls_tol = 0.5;
-    o->refactor_every = 0;
+    o->refactor_every = 20;
     o->regularization = 0;
     o->bfgs_memory = 30;
 }
 
-/* Does iteration k (0-based) factorize the law's tangent (rather than keep a factorization)? */
-static int tangent_at(const lasr_newton_opts *o, int k)
+/* Does iteration k (0-based) of the current call factorize the law's tangent (rather than
+ * keep a factorization)?  FULL: always.  refactor_every > 0: every refactor_every
+ * iterations, and at the start of a call unless the previous call converged in at most one
+ * iteration (then the kept matrix was exact, as for the elastic law, and is kept). */
+static int tangent_at(const lasr_newton_opts *o, int k, int prev_iters, int factor_valid)
 {
     if (o->method == LASR_NEWTON_FULL)
         return 1;
-    return o->refactor_every > 0 && k % o->refactor_every == 0;
+    if (o->refactor_every <= 0)
+        return 0;
+    if (k == 0)
+        return !factor_valid || prev_iters > 1;
+    return k % o->refactor_every == 0;
 }
 
 int lasr_newton_create(lasr_ctx *ctx, const lasr_mech *me, const lasr_facet_law *law,
@@ -528,7 +536,8 @@ int lasr_newton_solve(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const d
     fext = sqrt(fext);
 
     double r, reac, ffac;
-    if ((st = evaluate(ctx, nt, bc, q, eps0_N, tangent_at(o, 0), &r, &reac, &ffac)))
+    const int prev = nt->prev_iters;
+    if ((st = evaluate(ctx, nt, bc, q, eps0_N, tangent_at(o, 0, prev, nt->factor_valid), &r, &reac, &ffac)))
         return st;
     const double r0 = r;
     double ref = fmax(fmax(r0, ffac), fmax(fext, reac));
@@ -536,7 +545,7 @@ int lasr_newton_solve(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const d
     int k = 0;
     int conv = r <= fmax(o->rtol * ref, o->atol);
     while (!conv && k < o->max_iter) {
-        const int tan_now = tangent_at(o, k);
+        const int tan_now = tangent_at(o, k, prev, nt->factor_valid);
         if (tan_now || !nt->factor_valid) {
             if ((st = factorize(ctx, nt, bc, tan_now)))
                 return st;
@@ -555,11 +564,11 @@ int lasr_newton_solve(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const d
             memcpy(nt->R0, nt->R, (size_t)nd * sizeof(double));
         double step;
         if (o->line_search > 0) {
-            st = line_search(ctx, nt, bc, eps0_N, q, tangent_at(o, k), G0, &step, &r, &reac, &ffac);
+            st = line_search(ctx, nt, bc, eps0_N, q, tangent_at(o, k, prev, 1), G0, &step, &r, &reac, &ffac);
         } else {
             double G;
             step = 1.0;
-            st = eval_at(ctx, nt, bc, eps0_N, q, 1.0, tangent_at(o, k), &G, &r, &reac, &ffac);
+            st = eval_at(ctx, nt, bc, eps0_N, q, 1.0, tangent_at(o, k, prev, 1), &G, &r, &reac, &ffac);
         }
         if (st)
             return st;
@@ -571,11 +580,13 @@ int lasr_newton_solve(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const d
         ref = fmax(fmax(r0, ffac), fmax(fext, reac));
         conv = r <= fmax(o->rtol * ref, o->atol) || (k > 1 && e <= o->etol * e1);
     }
+    nt->prev_iters = k;
     nt->st.iterations += k;
     nt->st.last_iterations = k;
     nt->st.last_residual = r;
     nt->st.last_reference = ref;
-    nt->st.max_residual = fmax(nt->st.max_residual, r);
+    if (conv)
+        nt->st.max_residual = fmax(nt->st.max_residual, r);
     *outcome = conv ? LASR_NEWTON_CONVERGED : LASR_NEWTON_NOT_CONVERGED;
     return LASR_OK;
 }

@@ -112,6 +112,7 @@ static double *compress(lasr_ctx *ctx, const lasr_mesh *m, const lasr_mech *me,
     lasr_newton_opts o;
     lasr_newton_opts_default(&o);
     o.method = meth;
+    o.refactor_every = 0; /* MODIFIED here means the elastic factorization kept over calls */
     lasr_newton *nt = NULL;
     lasr_bc *bc = NULL;
     double *q = calloc((size_t)nd, sizeof *q), *q2 = calloc((size_t)nd, sizeof *q2);
@@ -207,6 +208,7 @@ static void nonlinear(lasr_ctx *ctx, const lasr_mesh *m, const lasr_mech *me)
         lasr_newton_opts o;
         lasr_newton_opts_default(&o);
         o.method = meth == 0 ? LASR_NEWTON_MODIFIED : LASR_NEWTON_FULL;
+        o.refactor_every = 0; /* MODIFIED: the elastic factorization, kept */
         o.max_iter = 2;
         lasr_newton *nt = NULL;
         CHECK(lasr_newton_create(ctx, me, &law, LASR_LINSOLVE_CHOLMOD, &o, &nt) == 0);
