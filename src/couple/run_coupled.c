@@ -8,7 +8,9 @@
  *      ε_N⁰ = ⟨ΔD_i/2 + ΔD_j/2 − δ_c⟩₊ / ℓ  (+ loading.imposed_eigenstrain), ΔD = 0 on
  *      boundary nodes;
  *   3. quasi-static equilibrium from the last converged state (Newton over the facet law;
- *      a failure is retried with the eigenstrain increment cut into sub-increments);
+ *      a failure is retried by continuation: the eigenstrain increment is applied in
+ *      sub-increments, halved after a failure and doubled after a success, the converged
+ *      ones kept);
  *   4. at output times: a series row and the fields.
  * Step size: Δt_{n+1} = Δt_n · clamp(0.9 tol/max_f |Δε_N⁰|, 1/2, 2), divided further by
  * the number of sub-increments the equilibrium needed, within [dt_min, dt_max], and
