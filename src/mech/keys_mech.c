@@ -23,15 +23,16 @@ const lasr_key_def lasr_keys_mech[] = {
     {"solver.newton_method", LASR_T_ENUM, "bfgs", 0, 0, 0, "", "modified|full|bfgs",
      "modified: a kept factorization (the elastic stiffness, or the law's tangent with "
      "solver.newton_refactor_every); full: the facet-law tangent refactorized every iteration; "
-     "bfgs: the kept factorization improved by limited-memory BFGS updates within each "
+     "bfgs: that factorization improved by limited-memory BFGS updates within each "
      "equilibrium (fastest through ASR cracking, BENCHMARKS.md)"},
     {"solver.newton_line_search", LASR_T_INT, "4", 0, 50, 0, "-", NULL,
      "extra residual evaluations of the line search on G(s) = dq.R(q + s dq) per iteration (0 = off)"},
     {"solver.newton_ls_tol", LASR_T_DOUBLE, "0.5", 1e-3, 0.999, 0, "-", NULL,
      "line search accepts the step length s when |G(s)| <= newton_ls_tol |G(0)|"},
     {"solver.newton_refactor_every", LASR_T_INT, "20", 0, 100000, 0, "-", NULL,
-     "modified/bfgs: factorize the facet-law tangent at the start of each equilibrium and every k "
-     "iterations (0 = the elastic stiffness, factorized once)"},
+     "modified/bfgs: factorize the facet-law tangent (secant) at the start of each equilibrium "
+     "(unless the previous one converged in one iteration) and every k iterations "
+     "(0 = the elastic stiffness, factorized once)"},
     {"solver.newton_regularization", LASR_T_DOUBLE, "0", 0, 1, 0, "-", NULL,
      "fraction of the elastic facet moduli added to the facet-law tangent when it is factorized"},
     {"solver.newton_bfgs_memory", LASR_T_INT, "30", 1, 1000, 0, "-", NULL,
