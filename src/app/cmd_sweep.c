@@ -319,6 +319,34 @@ static int prepare(lasr_ctx *ctx, const lasr_cli *cli, lasr_sweep **sw, char *di
     return LASR_OK;
 }
 
+/* Exit code of a finished sweep (0 all ok, 3 some variant failed) with its one-line report;
+ * a status error is printed and mapped as for any command. */
+static int report(lasr_ctx *ctx, const lasr_cli *cli, const char *dir, double t0, int rc,
+                  const lasr_sweep_totals *tot)
+{
+    if (rc != LASR_OK)
+        return lasr_cli_fail(ctx, rc);
+    int code = tot->n_failed || tot->n_not_run ? 3 : 0;
+    if (!cli->quiet || code)
+        printf("lasr sweep: %s -> %s: %d ok, %d failed%s (%.2f s)\n", cli->input, dir, tot->n_ok,
+               tot->n_failed + tot->n_not_run, code ? " (see sweep.csv)" : "", lasr_wtime() - t0);
+    return code;
+}
+
+/* Under MPI every rank leaves with rank 0's exit code. */
+static void finish_ranks(int size, int *code)
+{
+#ifdef LASR_HAVE_MPI
+    if (size > 1) {
+        MPI_Bcast(code, 1, MPI_INT, 0, MPI_COMM_WORLD);
+        MPI_Finalize();
+    }
+#else
+    (void)size;
+    (void)code;
+#endif
+}
+
 int lasr_cmd_sweep(lasr_ctx *ctx, const lasr_cli *cli)
 {
     double t0 = lasr_wtime();
@@ -365,21 +393,9 @@ int lasr_cmd_sweep(lasr_ctx *ctx, const lasr_cli *cli)
                 printf("lasr sweep: %s: %d variants, outputs: table (in this process)\n", cli->input, sw->n_variants);
             lasr_sweep_totals tot;
             rc = lasr_sweep_run_table(ctx, sw, cli->n_set, cli->set, dir, t0, 1, &tot);
-            if (rc != LASR_OK)
-                code = lasr_cli_fail(ctx, rc);
-            else {
-                code = tot.n_failed || tot.n_not_run ? 3 : 0;
-                if (!cli->quiet || code)
-                    printf("lasr sweep: %s -> %s: %d ok, %d failed%s (%.2f s)\n", cli->input, dir, tot.n_ok,
-                           tot.n_failed + tot.n_not_run, code ? " (see sweep.csv)" : "", lasr_wtime() - t0);
-            }
+            code = report(ctx, cli, dir, t0, rc, &tot);
         }
-#ifdef LASR_HAVE_MPI
-        if (size > 1) {
-            MPI_Bcast(&code, 1, MPI_INT, 0, MPI_COMM_WORLD);
-            MPI_Finalize();
-        }
-#endif
+        finish_ranks(size, &code);
         lasr_sweep_destroy(&sw);
         return code;
     }
@@ -414,21 +430,9 @@ int lasr_cmd_sweep(lasr_ctx *ctx, const lasr_cli *cli)
     if (rank == 0) {
         lasr_sweep_totals tot;
         rc = lasr_sweep_collect(ctx, sw, dir, lasr_wtime() - t0, n_todo, sw->n_variants - n_todo, 1, &tot);
-        if (rc != LASR_OK)
-            code = lasr_cli_fail(ctx, rc);
-        else {
-            code = tot.n_failed || tot.n_not_run ? 3 : 0;
-            if (!cli->quiet || code)
-                printf("lasr sweep: %s -> %s: %d ok, %d failed%s (%.2f s)\n", cli->input, dir, tot.n_ok,
-                       tot.n_failed + tot.n_not_run, code ? " (see sweep.csv)" : "", lasr_wtime() - t0);
-        }
+        code = report(ctx, cli, dir, t0, rc, &tot);
     }
-#ifdef LASR_HAVE_MPI
-    if (size > 1) {
-        MPI_Bcast(&code, 1, MPI_INT, 0, MPI_COMM_WORLD);
-        MPI_Finalize();
-    }
-#endif
+    finish_ranks(size, &code);
     free(r.todo);
     lasr_sweep_destroy(&sw);
     return code;
