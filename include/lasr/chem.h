@@ -73,5 +73,13 @@ const double *lasr_chem_state(const lasr_chem *c);
 void lasr_chem_observe(const lasr_chem *c, double *alpha, double *M_kg, double *dD_mm);
 /* Statistics accumulated over all restarts. */
 void lasr_chem_get_stats(const lasr_chem *c, lasr_chem_stats *st);
+/* Restart BDF (order 1, CVodeReInit) from the current state and time.  Used at
+ * environment kinks and at checkpoints: a run that restarts at the same times from a
+ * saved state then takes exactly the same steps as one that never stopped. */
+int lasr_chem_reinit(lasr_ctx *ctx, lasr_chem *c);
+/* Replace time (days), state (n × n_state) and accumulated statistics, then ReInit:
+ * continuing a run from a checkpoint.  Non-finite values are LASR_ERR_INPUT. */
+int lasr_chem_set_state(lasr_ctx *ctx, lasr_chem *c, double t_days, const double *state,
+                        const lasr_chem_stats *st);
 
 #endif

@@ -34,6 +34,15 @@ int lasr_cmd_sweep(lasr_ctx *ctx, const lasr_cli *cli);
 int lasr_app_run_one(lasr_ctx *ctx, const char *scenario_path, int n_set, char *const *set,
                      const char *outdir, int quiet);
 
+/* The runner of a scene (src/app/pick_runner.c): run or study, or NULL with the reason
+ * (naming the key) in ctx. */
+struct lasr_scenario;
+struct lasr_summary;
+struct lasr_timings;
+typedef int (*runner_fn)(lasr_ctx *, const struct lasr_scenario *, const char *,
+                         struct lasr_summary *, struct lasr_timings *, lasr_progress *);
+runner_fn lasr_app_pick_runner(lasr_ctx *ctx, const struct lasr_scenario *s, int study);
+
 /* Print ctx->message once on stderr as "lasr: error: ..." and return the exit code of rc. */
 int lasr_cli_fail(lasr_ctx *ctx, int rc);
 

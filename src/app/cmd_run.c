@@ -7,46 +7,6 @@
 #include <stdio.h>
 #include <string.h>
 
-typedef int (*runner_fn)(lasr_ctx *, const lasr_scenario *, const char *, lasr_summary *,
-                         lasr_timings *, lasr_progress *);
-
-/* The runner of a scene, or NULL with the reason in ctx. */
-static runner_fn pick_runner(lasr_ctx *ctx, const lasr_scenario *s, int study)
-{
-    const char *mech = lasr_scn_str(s, "physics.mechanics");
-    int chem = lasr_scn_bool(s, "physics.chemistry");
-    if (strcmp(mech, "ldpm") == 0 && !chem) {
-        lasr_scn_key_error(ctx, s, "physics.mechanics",
-                           "mechanics-only scenes with the full LDPM facet law (displacement-"
-                           "controlled tension/compression tests) are not implemented yet; use "
-                           "elastic, or ldpm with physics.chemistry: true");
-        return NULL;
-    }
-    if (strcmp(mech, "none") == 0) {
-        if (!chem) {
-            lasr_scn_key_error(ctx, s, "physics.chemistry",
-                               "with physics.mechanics: none there is nothing to compute");
-            return NULL;
-        }
-        return study ? lasr_study_chemistry : lasr_run_chemistry;
-    }
-    if (study && !chem) {
-        lasr_scn_key_error(ctx, s, "physics.chemistry",
-                           "lasr study measures the error of ASR curves: it needs the chemistry");
-        return NULL;
-    }
-    if (chem) {
-        if (lasr_scn_num(s, "loading.ring_thickness_mm") > 0.0 &&
-            strcmp(lasr_scn_str(s, "specimen.shape"), "cylinder") != 0) {
-            lasr_scn_key_error(ctx, s, "loading.ring_thickness_mm",
-                               "a restraining ring needs specimen.shape: cylinder");
-            return NULL;
-        }
-        return study ? lasr_study_coupled : lasr_run_coupled;
-    }
-    return lasr_run_mechanics;
-}
-
 /* Validate, run and write summary.json; returns a status, the message left in ctx
  * (not printed); `dir` receives the output folder. */
 static int run_core(lasr_ctx *ctx, const lasr_cli *cli, int study, char *dir, size_t dir_size)
@@ -59,7 +19,7 @@ static int run_core(lasr_ctx *ctx, const lasr_cli *cli, int study, char *dir, si
     int rc = lasr_scenario_load(ctx, cli->input, cli->n_set, cli->set, &s);
     if (rc != LASR_OK)
         return rc;
-    runner_fn run = pick_runner(ctx, s, study);
+    runner_fn run = lasr_app_pick_runner(ctx, s, study);
     if (!run || lasr_outdir_prepare(ctx, cli, lasr_scn_name(s), dir, dir_size) != LASR_OK) {
         rc = ctx->status ? ctx->status : LASR_ERR_INPUT;
         lasr_scenario_destroy(&s);

@@ -479,8 +479,44 @@ void lasr_chem_get_stats(const lasr_chem *c, lasr_chem_stats *st)
     st->nreinit = c->base.nreinit;
 }
 
+int lasr_chem_reinit(lasr_ctx *ctx, lasr_chem *c)
+{
+    lasr_chem_stats cur;
+    current_stats(c, &cur);
+    c->base.nst += cur.nst;
+    c->base.nfe += cur.nfe;
+    c->base.nni += cur.nni;
+    c->base.ncfn += cur.ncfn;
+    c->base.netf += cur.netf;
+    c->base.nsetups += cur.nsetups;
+    c->base.njev += cur.njev;
+    c->base.nreinit++;
+    int flag = CVodeReInit(c->cv, c->tau, c->y);
+    return flag < 0 ? cv_fail(ctx, "CVodeReInit", flag, c->t) : LASR_OK;
+}
+
+int lasr_chem_set_state(lasr_ctx *ctx, lasr_chem *c, double t_days, const double *state,
+                        const lasr_chem_stats *st)
+{
+    if (!(t_days >= 0.0) || !isfinite(t_days))
+        return lasr_error(ctx, LASR_ERR_INPUT, "chemistry: restart time %g is not a time", t_days);
+    for (int64_t i = 0; i < c->n * c->b; i++)
+        if (!isfinite(state[i]))
+            return lasr_error(ctx, LASR_ERR_INPUT,
+                              "chemistry: restart state of aggregate %lld is not finite",
+                              (long long)(i / c->b));
+    memcpy(NV_DATA_S(c->y), state, (size_t)(c->n * c->b) * sizeof(double));
+    c->t = t_days;
+    c->tau = sqrt(t_days);
+    /* ReInit zeroes CVODE's counters: the saved totals become the base. */
+    c->base = *st;
+    int flag = CVodeReInit(c->cv, c->tau, c->y);
+    return flag < 0 ? cv_fail(ctx, "CVodeReInit", flag, c->t) : LASR_OK;
+}
+
 int lasr_chem_advance(lasr_ctx *ctx, lasr_chem *c, double t_out)
 {
+    int rc;
     if (!(t_out > c->t))
         return lasr_error(ctx, LASR_ERR_INTERNAL, "chemistry: output time %g is not after %g",
                           t_out, c->t);
@@ -515,21 +551,9 @@ int lasr_chem_advance(lasr_ctx *ctx, lasr_chem *c, double t_out)
                 return lasr_error(ctx, LASR_ERR_NUMERIC,
                                   "chemistry: non-finite state of aggregate %lld at t = %.6g d",
                                   (long long)(i / c->b), target);
-        if (target == tb) {
-            /* A kink of the environment: restart BDF from order 1 past it. */
-            lasr_chem_stats cur;
-            current_stats(c, &cur);
-            c->base.nst += cur.nst;
-            c->base.nfe += cur.nfe;
-            c->base.nni += cur.nni;
-            c->base.ncfn += cur.ncfn;
-            c->base.netf += cur.netf;
-            c->base.nsetups += cur.nsetups;
-            c->base.njev += cur.njev;
-            c->base.nreinit++;
-            if ((flag = CVodeReInit(c->cv, c->tau, c->y)) < 0)
-                return cv_fail(ctx, "CVodeReInit", flag, c->t);
-        }
+        /* A kink of the environment: restart BDF from order 1 past it. */
+        if (target == tb && (rc = lasr_chem_reinit(ctx, c)) != LASR_OK)
+            return rc;
     }
     return LASR_OK;
 }

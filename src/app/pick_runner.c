@@ -1,0 +1,44 @@
+/* pick_runner.c — which runner computes a scene: the physics keys (physics.mechanics,
+ * physics.chemistry) and the loading decide; combinations that are not built are
+ * refused with the key that selects them. */
+#include "cli.h"
+#include "lasr/run.h"
+
+#include <string.h>
+
+runner_fn lasr_app_pick_runner(lasr_ctx *ctx, const lasr_scenario *s, int study)
+{
+    const char *mech = lasr_scn_str(s, "physics.mechanics");
+    int chem = lasr_scn_bool(s, "physics.chemistry");
+    if (strcmp(mech, "ldpm") == 0 && !chem) {
+        lasr_scn_key_error(ctx, s, "physics.mechanics",
+                           "mechanics-only scenes with the full LDPM facet law (displacement-"
+                           "controlled tension/compression tests) are not implemented yet; use "
+                           "elastic, or ldpm with physics.chemistry: true");
+        return NULL;
+    }
+    if (strcmp(mech, "none") == 0) {
+        if (!chem) {
+            lasr_scn_key_error(ctx, s, "physics.chemistry",
+                               "with physics.mechanics: none there is nothing to compute");
+            return NULL;
+        }
+        return study ? lasr_study_chemistry : lasr_run_chemistry;
+    }
+    if (study && !chem) {
+        lasr_scn_key_error(ctx, s, "physics.chemistry",
+                           "lasr study measures the error of ASR curves: it needs the chemistry");
+        return NULL;
+    }
+    if (chem) {
+        if (lasr_scn_num(s, "loading.ring_thickness_mm") > 0.0 &&
+            strcmp(lasr_scn_str(s, "specimen.shape"), "cylinder") != 0) {
+            lasr_scn_key_error(ctx, s, "loading.ring_thickness_mm",
+                               "a restraining ring needs specimen.shape: cylinder");
+            return NULL;
+        }
+        return study ? lasr_study_coupled : lasr_run_coupled;
+    }
+    return lasr_run_mechanics;
+}
+
