@@ -3,6 +3,9 @@
  * Convention (architecture.md): 0 success, > 0 recoverable (the caller may retry,
  * e.g. with a smaller step), < 0 fatal.  One X-macro list gives the enum, the
  * names and the default messages; the process exit code follows from the class.
+ * LASR_INTERRUPTED is not a failure of the program: a runner returns it after a
+ * clean stop on SIGINT/SIGTERM (interrupt.h), with its outputs complete; it is
+ * negative so that every "stop on < 0" path propagates it unchanged.
  */
 #ifndef LASR_STATUS_H
 #define LASR_STATUS_H
@@ -16,7 +19,8 @@
     X(LASR_ERR_IO,         -4, 4, "input/output failure")                     \
     X(LASR_ERR_NOMEM,      -5, 3, "out of memory")                            \
     X(LASR_ERR_INTERNAL,   -6, 3, "internal error")                           \
-    X(LASR_ERR_NOT_IMPLEMENTED, -7, 2, "not implemented")
+    X(LASR_ERR_NOT_IMPLEMENTED, -7, 2, "not implemented")                \
+    X(LASR_INTERRUPTED,    -8, 130, "interrupted by a signal")
 
 typedef enum {
 #define LASR_X_ENUM(name, value, exit_code, msg) name = value,
@@ -28,7 +32,8 @@ typedef enum {
 const char *lasr_status_name(int status);
 /* Default one-line message of a status, never NULL. */
 const char *lasr_status_message(int status);
-/* Process exit code for a status: 0, 2 (input), 3 (numerics), 4 (I/O). */
+/* Process exit code for a status: 0, 2 (input), 3 (numerics), 4 (I/O), and for
+ * LASR_INTERRUPTED 128 + the signal number (130 SIGINT, 143 SIGTERM). */
 int lasr_status_exit_code(int status);
 
 #endif

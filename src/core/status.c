@@ -1,5 +1,7 @@
-/* status.c — names, messages and exit codes of lasr status codes (status.h). */
+/* status.c — names, messages and exit codes of lasr status codes (status.h); an
+ * interrupted run exits with 128 + its signal number (interrupt.h). */
 #include "lasr/status.h"
+#include "lasr/interrupt.h"
 
 const char *lasr_status_name(int status)
 {
@@ -23,6 +25,8 @@ const char *lasr_status_message(int status)
 
 int lasr_status_exit_code(int status)
 {
+    if (status == LASR_INTERRUPTED)
+        return lasr_interrupt_exit_code();
     switch (status) {
 #define LASR_X_EXIT(name, value, exit_code, msg) case value: return exit_code;
         LASR_STATUS_LIST(LASR_X_EXIT)

@@ -1,0 +1,43 @@
+/* interrupt.h — stop a run cleanly on SIGINT / SIGTERM (issue 8).
+ *
+ * lasr_interrupt_install() replaces the default action of SIGINT and SIGTERM by a
+ * handler that only records the signal.  Long loops (the coupled and chemistry-only
+ * runners, studies, sweeps) poll lasr_interrupt_requested() between steps; when it is
+ * non-zero they finish the current step, write their outputs as usual with
+ * summary "status": "interrupted", and return LASR_INTERRUPTED.  The process then
+ * exits with 128 + signal number (130 for SIGINT, 143 for SIGTERM), as shells expect
+ * (lasr_status_exit_code(LASR_INTERRUPTED) returns that code).
+ *
+ * A second signal while the first is being honoured takes the default action at once
+ * (the process dies), so a stuck run can always be stopped with a second Ctrl-C.
+ *
+ * Typical use in a loop:
+ *     for (step...) {
+ *         ... advance one step, write its outputs ...
+ *         if (lasr_interrupt_requested()) { status = LASR_INTERRUPTED; break; }
+ *     }
+ */
+#ifndef LASR_INTERRUPT_H
+#define LASR_INTERRUPT_H
+
+/* Install the SIGINT/SIGTERM handlers (sigaction, SA_RESTART so that interrupted
+ * reads and writes resume).  Idempotent.  Returns 0, or LASR_ERR_INTERNAL if sigaction
+ * fails. */
+int lasr_interrupt_install(void);
+
+/* 0 while no signal arrived, else the signal number (SIGINT or SIGTERM).
+ * Async-signal-safe; costs one load, so it may be polled every step. */
+int lasr_interrupt_requested(void);
+
+/* Process exit code of an interrupted run: 128 + the signal number, 130 if none was
+ * recorded (a caller returned LASR_INTERRUPTED for another reason). */
+int lasr_interrupt_exit_code(void);
+
+/* Forget a recorded signal (tests).  Does not uninstall the handlers. */
+void lasr_interrupt_clear(void);
+
+/* Record a request without a signal, as if `sig` had arrived (tests; and a parent that
+ * learns of a stop by other means).  sig must be SIGINT or SIGTERM, else ignored. */
+void lasr_interrupt_raise(int sig);
+
+#endif
