@@ -46,6 +46,16 @@ int64_t lasr_mech_nnz(const lasr_mech *me);
 /* Facet strains of the DOF vector q [ndof] into eps_* [n_facets]. */
 void lasr_mech_strains(const lasr_mech *me, const double *q, double *eps_N, double *eps_M,
                        double *eps_L);
+/* Volumetric strain ε_V = (V − V0)/(3V0) of every tetrahedron [n_tets], linearized in the
+ * displacements of its four particles (rotations do not enter): a uniform strain field ε
+ * gives tr(ε)/3 on every tet, a rigid motion 0. */
+void lasr_mech_tet_volumetric_strain(const lasr_mech *me, const double *q, double *eps_V);
+/* The same per facet [n_facets] (the 12 facets of tet t = f/12 share their tet's value,
+ * LDPM), for the facet law's pore collapse; with eps0_N [n_facets] (may be NULL) the
+ * eigenstrain's volumetric part is removed: ε_V − Σ_tet Aℓ ε⁰_N / Σ_tet Aℓ (mechanical
+ * volumetric strain; exact for an isotropic eigenstrain). */
+void lasr_mech_facet_volumetric_strain(const lasr_mech *me, const double *q, const double *eps0_N,
+                                       double *eps_V);
 /* f = Σ_f A ℓ Bᵀ σ [ndof] (overwritten) from the tractions [n_facets]. */
 void lasr_mech_internal_force(const lasr_mech *me, const double *sig_N, const double *sig_M,
                               const double *sig_L, double *f);
@@ -203,5 +213,17 @@ const lasr_newton_stats *lasr_newton_get_stats(const lasr_newton *nt);
 /* The linear solver in use ("klu" / "cholmod") and its statistics. */
 const char *lasr_newton_linear_solver(const lasr_newton *nt);
 const lasr_linsolve_stats *lasr_newton_linsolve_stats(const lasr_newton *nt);
+
+/* Checkpoints (issue 8; src/io/checkpoint.c).  The committed history [n_hist n_facets,
+ * stride n_facets] or NULL for a history-free law; set_history copies h into the committed
+ * and trial history.  forget drops everything kept across calls (the factorization and
+ * its pivot order, the previous call's iteration count), so that the next call proceeds
+ * exactly as on a new object: a run and its restart from a checkpoint then take the
+ * same iterations.  set_stats restores the accumulated statistics. */
+int lasr_newton_n_hist(const lasr_newton *nt);
+const double *lasr_newton_history(const lasr_newton *nt);
+void lasr_newton_set_history(lasr_newton *nt, const double *h);
+void lasr_newton_forget(lasr_newton *nt);
+void lasr_newton_set_stats(lasr_newton *nt, const lasr_newton_stats *st);
 
 #endif

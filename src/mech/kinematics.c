@@ -4,6 +4,8 @@
  *   F = A (σ_N n + σ_M m + σ_L l);  f_int,i = −(F, (c − x_i) × F),  f_int,j = +(F, (c − x_j) × F).
  * f_int = Σ A ℓ Bᵀ σ is the gradient of the facet work Σ A ℓ ∫σ·dε with respect to q, i.e.
  * minus the force the facets exert on the particles (positive σ_N pulls i toward j).
+ * Tet volumetric strain (pore collapse of the compressive law): ε_V = (V − V0)/(3V0),
+ * linearized, shared by the 12 facets of the tet (see tet_eps_V).
  */
 #include "mech_impl.h"
 #include <string.h>
@@ -63,5 +65,68 @@ void lasr_mech_internal_force(const lasr_mech *me, const double *sig_N, const do
             fj[k] += F[k];
             fj[3 + k] += Mj[k];
         }
+    }
+}
+
+/* Linearized tet volumetric strain ε_V = (V − V0)/(3V0) (ldpm.md §4, with the 1/3):
+ * V(x + u) − V0 = Σ_a g_a·u_a + O(u²), g_a = ∂V/∂x_a, g_1 = (x2−x0)×(x3−x0)/6,
+ * g_2 = (x3−x0)×(x1−x0)/6, g_3 = (x1−x0)×(x2−x0)/6, g_0 = −(g_1 + g_2 + g_3).
+ * Linear in u like the facet strains (small-displacement kinematics), so a uniform strain
+ * field gives tr(ε)/3 exactly and a rigid motion (small rotation) 0.  The particle
+ * rotations do not enter: the tet's vertices are the particle centres. */
+static double tet_eps_V(const lasr_mesh *m, int64_t t, const double *q)
+{
+    const int64_t *v = m->tet + 4 * t;
+    const double *x0 = m->x + 3 * v[0];
+    double e[3][3];
+    for (int a = 0; a < 3; a++)
+        for (int k = 0; k < 3; k++)
+            e[a][k] = m->x[3 * v[a + 1] + k] - x0[k];
+    double g[3][3];
+    cross(e[1], e[2], g[0]);
+    cross(e[2], e[0], g[1]);
+    cross(e[0], e[1], g[2]);
+    const double V6 = e[0][0] * g[0][0] + e[0][1] * g[0][1] + e[0][2] * g[0][2]; /* 6 V0 */
+    if (!(V6 > 0))
+        return 0.0; /* degenerate tet: no volume to measure (never produced by the mesher) */
+    const double *u0 = q + 6 * v[0];
+    double dV6 = 0; /* 6 (V − V0) */
+    for (int a = 0; a < 3; a++) {
+        const double *ua = q + 6 * v[a + 1];
+        for (int k = 0; k < 3; k++)
+            dV6 += g[a][k] * (ua[k] - u0[k]);
+    }
+    return dV6 / (3.0 * V6);
+}
+
+void lasr_mech_tet_volumetric_strain(const lasr_mech *me, const double *q, double *eps_V)
+{
+    const lasr_mesh *m = me->m;
+    for (int64_t t = 0; t < m->n_tets; t++)
+        eps_V[t] = tet_eps_V(m, t, q);
+}
+
+void lasr_mech_facet_volumetric_strain(const lasr_mech *me, const double *q, const double *eps0_N,
+                                       double *eps_V)
+{
+    const lasr_mesh *m = me->m;
+    for (int64_t t = 0; t < m->n_tets; t++) {
+        double ev = tet_eps_V(m, t, q);
+        if (eps0_N) {
+            /* the eigenstrain's volumetric part: the tet's facets' ε⁰_N weighted by their
+             * volumes A ℓ / 3 (exact for an isotropic eigenstrain ε⁰ I: then ε⁰_N = ε⁰ on
+             * every facet and the free expansion has ε_V = ε⁰) */
+            double sw = 0, se = 0;
+            for (int k = 0; k < 12; k++) {
+                const int64_t f = 12 * t + k;
+                const double w = m->facet_area[f] * m->facet_length[f];
+                sw += w;
+                se += w * eps0_N[f];
+            }
+            if (sw > 0)
+                ev -= se / sw;
+        }
+        for (int k = 0; k < 12; k++)
+            eps_V[12 * t + k] = ev;
     }
 }

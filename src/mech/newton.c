@@ -32,6 +32,10 @@
  * of the incremental energy; s = 1 is accepted when |G(1)| ≤ ls_tol·G(0), otherwise secant
  * extrapolation / safeguarded regula falsi for a root of G (line_search()).
  * For the elastic law every method converges after one iteration (G(1) = 0).
+ * A law with history (the cracking law) also gets the volumetric strain of each facet's
+ * tet, minus the tet's mean eigenstrain (lasr_mech_facet_volumetric_strain), for its pore
+ * collapse; its dependence on ε_V is left out of the facet tangent (3×3 in the facet's own
+ * strains), which only the compressive hardening branch would feel.
  * The linear-solver layer checks status and rcond; a failed factorization or a non-finite
  * residual is LASR_ERR_NUMERIC, never a NaN in the results.
  */
@@ -51,6 +55,7 @@ struct lasr_newton {
     double *eps[3], *sig[3];
     double *tangent;           /* [9 nf], when the law's tangent is ever factorized */
     double *hist_old, *hist_new; /* n_hist > 0 only */
+    double *eps_V;             /* [nf] tet volumetric strain of each facet's tet (n_hist > 0 only) */
     double *fint, *R, *dq;
     double *q0, *R0;           /* line search: start point and its residual */
     double *S, *Y, *rho;       /* BFGS pairs: S[i] = s_i Δq_i, Y[i] = R_before − R_after, rho = 1/S·Y */
@@ -149,6 +154,7 @@ int lasr_newton_create(lasr_ctx *ctx, const lasr_mech *me, const lasr_facet_law 
         nt->hist_old = malloc(nh * sizeof(double));
         nt->hist_new = malloc(nh * sizeof(double));
         bad |= !nt->hist_old || !nt->hist_new;
+        bad |= !(nt->eps_V = malloc(nf * sizeof(double)));
         if (!bad && law->ops->init_history) {
             law->ops->init_history(law->params, nt->nf, nt->hist_old, nt->nf);
             memcpy(nt->hist_new, nt->hist_old, nh * sizeof(double));
@@ -181,6 +187,7 @@ void lasr_newton_destroy(lasr_newton **np)
     free(nt->tangent);
     free(nt->hist_old);
     free(nt->hist_new);
+    free(nt->eps_V);
     free(nt->fint);
     free(nt->R);
     free(nt->dq);
@@ -246,12 +253,14 @@ static int evaluate(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const dou
                     double *facet_norm)
 {
     lasr_mech_strains(nt->me, q, nt->eps[0], nt->eps[1], nt->eps[2]);
+    if (nt->eps_V)
+        lasr_mech_facet_volumetric_strain(nt->me, q, eps0_N, nt->eps_V);
     lasr_facet_batch b = {
         .n = nt->nf,
         .eps_N = nt->eps[0], .eps_M = nt->eps[1], .eps_L = nt->eps[2],
         .eps0_N = eps0_N,
         .length = nt->m->facet_length,
-        .eps_V = NULL,
+        .eps_V = nt->eps_V,
         .sig_N = nt->sig[0], .sig_M = nt->sig[1], .sig_L = nt->sig[2],
         .tangent = want_tangent ? nt->tangent : NULL,
         .tangent_stride = nt->nf,
@@ -607,3 +616,28 @@ const lasr_linsolve_stats *lasr_newton_linsolve_stats(const lasr_newton *nt)
 {
     return lasr_linsolve_get_stats(nt->ls);
 }
+
+int lasr_newton_n_hist(const lasr_newton *nt) { return nt->hist_old ? nt->law.ops->n_hist : 0; }
+const double *lasr_newton_history(const lasr_newton *nt) { return nt->hist_old; }
+
+void lasr_newton_set_history(lasr_newton *nt, const double *h)
+{
+    if (!nt->hist_old || !h)
+        return;
+    size_t nh = (size_t)nt->law.ops->n_hist * (size_t)nt->nf * sizeof(double);
+    memcpy(nt->hist_old, h, nh);
+    memcpy(nt->hist_new, h, nh);
+}
+
+/* A new analysis gives the linear solver a fresh backend (linsolve.c), so the next
+ * factorization chooses its pivots as the first one of a new object does. */
+void lasr_newton_forget(lasr_newton *nt)
+{
+    nt->analyzed = 0;
+    nt->factor_valid = 0;
+    nt->prev_iters = 0;
+    nt->n_pairs = nt->head = 0;
+    nt->bc_seen = NULL;
+}
+
+void lasr_newton_set_stats(lasr_newton *nt, const lasr_newton_stats *st) { nt->st = *st; }
