@@ -14,8 +14,12 @@
  * Typical use in a loop:
  *     for (step...) {
  *         ... advance one step, write its outputs ...
- *         if (lasr_interrupt_requested()) { status = LASR_INTERRUPTED; break; }
+ *         if (lasr_interrupt_requested()) { rc = lasr_interrupt_stop(ctx, t); break; }
  *     }
+ * and after the loop the runner writes its fields/summary keys as at a normal end
+ * (rc == LASR_INTERRUPTED is not a failure of the outputs).  The caller that writes
+ * summary.json sets "status": "interrupted" (not "failed") for LASR_INTERRUPTED and
+ * keeps ctx->message as "message".
  */
 #ifndef LASR_INTERRUPT_H
 #define LASR_INTERRUPT_H
@@ -32,6 +36,11 @@ int lasr_interrupt_requested(void);
 /* Process exit code of an interrupted run: 128 + the signal number, 130 if none was
  * recorded (a caller returned LASR_INTERRUPTED for another reason). */
 int lasr_interrupt_exit_code(void);
+
+struct lasr_ctx;
+/* Record "interrupted by SIGINT at t = <t_days> days; outputs hold every completed
+ * step" in ctx (first error wins, lasr_error) and return LASR_INTERRUPTED. */
+int lasr_interrupt_stop(struct lasr_ctx *ctx, double t_days);
 
 /* Forget a recorded signal (tests).  Does not uninstall the handlers. */
 void lasr_interrupt_clear(void);

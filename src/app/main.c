@@ -1,5 +1,9 @@
-/* main.c — the lasr command line (interface.md): subcommand dispatch and options. */
+/* main.c — the lasr command line (interface.md): subcommand dispatch and options.
+ * run, study and sweep install the SIGINT/SIGTERM handlers (interrupt.h): the first
+ * signal stops the run after its current step with valid outputs and exit code
+ * 128 + signal; a second one kills at once. */
 #include "cli.h"
+#include "lasr/interrupt.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -27,7 +31,9 @@ static const char usage[] =
     "  -j N             sweep: run N variants at once (local processes)\n"
     "\n"
     "exit codes: 0 success, 2 bad input or usage (nothing written), 3 the numerics could not\n"
-    "continue (outputs so far stay valid), 4 input/output failure.\n";
+    "continue (outputs so far stay valid), 4 input/output failure (unwritable folder, full\n"
+    "disk), 130/143 stopped by SIGINT/SIGTERM after the current step (outputs valid,\n"
+    "summary status \"interrupted\"; a second signal stops at once).\n";
 
 static int usage_error(const char *fmt, const char *arg)
 {
@@ -39,7 +45,10 @@ static int usage_error(const char *fmt, const char *arg)
 
 int lasr_cli_fail(lasr_ctx *ctx, int rc)
 {
-    if (ctx->message[0])
+    /* A stop on request is not an error of the run: say what happened, not "error". */
+    if (rc == LASR_INTERRUPTED)
+        fprintf(stderr, "lasr: %s\n", ctx->message[0] ? ctx->message : lasr_status_message(rc));
+    else if (ctx->message[0])
         fprintf(stderr, "lasr: error: %s\n", ctx->message);
     else
         fprintf(stderr, "lasr: error: %s\n", lasr_status_message(rc));
@@ -117,11 +126,12 @@ int main(int argc, char **argv)
         const char *name;
         int (*fn)(lasr_ctx *, const lasr_cli *);
         int needs_input;
+        int stoppable; /* long-running: SIGINT/SIGTERM stop it cleanly */
     } commands[] = {
-        {"run", lasr_cmd_run, 1},           {"check", lasr_cmd_check, 1},
-        {"mesh", lasr_cmd_mesh, 1},         {"study", lasr_cmd_study, 1},
-        {"sweep", lasr_cmd_sweep, 1},
-        {"describe", lasr_cmd_describe, 0},
+        {"run", lasr_cmd_run, 1, 1},        {"check", lasr_cmd_check, 1, 0},
+        {"mesh", lasr_cmd_mesh, 1, 0},      {"study", lasr_cmd_study, 1, 1},
+        {"sweep", lasr_cmd_sweep, 1, 1},
+        {"describe", lasr_cmd_describe, 0, 0},
     };
     lasr_cli cli;
     memset(&cli, 0, sizeof cli);
@@ -141,6 +151,9 @@ int main(int argc, char **argv)
         }
         if (cli.quiet)
             ctx->log_level = LASR_LOG_QUIET;
+        if (commands[k].stoppable && lasr_interrupt_install() != LASR_OK)
+            fprintf(stderr, "lasr: warning: cannot install the SIGINT/SIGTERM handlers; "
+                            "a signal will stop the run at once\n");
         rc = commands[k].fn(ctx, &cli);
         lasr_ctx_destroy(&ctx);
         return rc;

@@ -11,6 +11,7 @@
  */
 #define _POSIX_C_SOURCE 200809L
 #include "lasr/interrupt.h"
+#include "lasr/context.h"
 #include "lasr/status.h"
 
 #include <signal.h>
@@ -68,4 +69,12 @@ void lasr_interrupt_raise(int sig)
 {
     if (sig == SIGINT || sig == SIGTERM)
         interrupt_signal = sig;
+}
+
+int lasr_interrupt_stop(lasr_ctx *ctx, double t_days)
+{
+    int sig = (int)interrupt_signal;
+    return lasr_error(ctx, LASR_INTERRUPTED,
+                      "interrupted by %s at t = %g days; the outputs hold every completed step",
+                      sig == SIGTERM ? "SIGTERM" : "SIGINT", t_days);
 }

@@ -1,5 +1,7 @@
 /* run_chem.c — chemistry-only scenes (physics.mechanics: none): `lasr run` writes
  * series.csv and the summary keys of the ASR kinetics, without placement or mesh.
+ * On SIGINT/SIGTERM the integration stops at the next output time (interrupt.h) and the
+ * series, plot and final.* keys are written as at a normal end up to that row.
  *
  * Aggregate sizes come from the sieve curve (lasr_sieve_sample with the mix keys and the
  * specimen volume); every aggregate carries the state of models/asr_alnaggar2013.c and
@@ -22,6 +24,7 @@
 #include "run_chem.h"
 
 #include "lasr/geom.h"
+#include "lasr/interrupt.h"
 #include "lasr/plot.h"
 
 #include <gsl/gsl_rng.h>
@@ -177,6 +180,11 @@ int lasr_chem_scene_integrate(lasr_ctx *ctx, const lasr_chem_scene *sc, lasr_csv
             break;
         *n_done = k + 1;
         lasr_progress_update(p, row[LASR_CHEM_COL_T], sc->t_end, st->nst);
+        /* SIGINT/SIGTERM: stop at this output time, the row just written is the last */
+        if (k + 1 < n_rows && lasr_interrupt_requested()) {
+            rc = lasr_interrupt_stop(ctx, row[LASR_CHEM_COL_T]);
+            break;
+        }
     }
     lasr_chem_destroy(&c);
     free(buf);
