@@ -1,8 +1,13 @@
 /* outdir.c — the output folder of a run: default out/<scenario-name>, never
- * overwrite a finished run (summary.json present) without --force. */
+ * overwrite a finished run (summary.json present) without --force.
+ * A folder that cannot be created or written (read-only file system, no permission,
+ * a parent that is a file, a full disk) is LASR_ERR_IO (exit code 4, interface.md),
+ * found before the run starts: a probe file is created, written, synced and removed,
+ * since access(W_OK) says yes to root and says nothing about free space. */
 #include "cli.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <stdio.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -22,6 +27,33 @@ static int mkdir_p(const char *dir)
     if (mkdir(buf, 0755) != 0 && errno != EEXIST)
         return -1;
     return 0;
+}
+
+/* Create, write, sync and delete a small file in dir: 0, or the errno of the failure.
+ * 4 KiB is one block on common file systems, so a disk with no free block fails here. */
+static int probe_write(const char *dir)
+{
+    char path[4200];
+    snprintf(path, sizeof path, "%s/.lasr-write-probe.%ld", dir, (long)getpid());
+    int fd = open(path, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd < 0)
+        return errno;
+    char block[4096];
+    memset(block, '\n', sizeof block);
+    int err = 0;
+    ssize_t w;
+    while ((w = write(fd, block, sizeof block)) < 0 && errno == EINTR)
+        continue;
+    if (w < 0)
+        err = errno;
+    else if ((size_t)w < sizeof block)
+        err = ENOSPC;
+    if (!err && fsync(fd) != 0 && errno != EINVAL)
+        err = errno;
+    if (close(fd) != 0 && !err)
+        err = errno;
+    unlink(path);
+    return err;
 }
 
 int lasr_outdir_check(lasr_ctx *ctx, const lasr_cli *cli, const char *name, char *dir, size_t size)
@@ -52,8 +84,10 @@ int lasr_outdir_prepare(lasr_ctx *ctx, const lasr_cli *cli, const char *name, ch
         return rc;
     if (mkdir_p(dir) != 0)
         return lasr_error(ctx, LASR_ERR_IO, "-o %s: cannot create the output folder: %s", dir, strerror(errno));
-    if (access(dir, W_OK) != 0)
-        return lasr_error(ctx, LASR_ERR_IO, "-o %s: the output folder is not writable", dir);
+    int rc_probe = probe_write(dir);
+    if (rc_probe != 0)
+        return lasr_error(ctx, LASR_ERR_IO, "-o %s: the output folder is not writable: %s", dir,
+                          strerror(rc_probe));
     /* A forced re-run first removes the old completion marker, so that a failure
      * midway never leaves the old summary beside new partial outputs. */
     char summary[4200];

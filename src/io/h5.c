@@ -1,13 +1,30 @@
 /* h5.c — HDF5 file helpers (h5.h): datasets with a "units" attribute, intermediate
  * groups created on demand, write-to-temporary-then-rename.  HDF5's own error stack
- * printing is off (context.c); failures come back as LASR_ERR_IO naming the dataset. */
+ * printing is off (context.c, and again at every create here, since a library user may
+ * not have made a lasr_ctx the usual way); failures come back as LASR_ERR_IO naming the
+ * file and dataset, with the system's reason when HDF5 left one in errno.  A file that
+ * could not be flushed or closed is deleted, never renamed into place, so result.h5 /
+ * mesh.h5 under their final names always open with h5dump. */
 #include "lasr/h5.h"
 
+#include <errno.h>
 #include <hdf5.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
+
+/* The system's reason of a failed HDF5 write, when errno holds one that a write can
+ * produce; HDF5 may leave unrelated errno values from internal probes, never shown. */
+static const char *write_reason(int err, const char *fallback)
+{
+    switch (err) {
+    case ENOSPC: case EIO: case EDQUOT: case EFBIG: case EROFS: case EACCES: case EPERM:
+        return strerror(err);
+    default:
+        return fallback;
+    }
+}
 
 struct lasr_h5 {
     hid_t file;
@@ -24,10 +41,14 @@ int lasr_h5_create(lasr_ctx *ctx, const char *path, lasr_h5 **out)
     snprintf(h->path, sizeof h->path, "%s", path);
     snprintf(h->tmp, sizeof h->tmp, "%s.tmp", path);
     h->deflate = 1;
+    H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+    errno = 0;
     h->file = H5Fcreate(h->tmp, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
     if (h->file < 0) {
+        int err = errno;
         free(h);
-        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot create the HDF5 file", path);
+        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot create the HDF5 file: %s", h->tmp,
+                          err ? strerror(err) : "HDF5 refused it");
     }
     *out = h;
     return LASR_OK;
@@ -38,12 +59,22 @@ int lasr_h5_close(lasr_ctx *ctx, lasr_h5 **hp)
     if (!hp || !*hp)
         return LASR_OK;
     lasr_h5 *h = *hp;
+    errno = 0;
     int bad = H5Fflush(h->file, H5F_SCOPE_GLOBAL) < 0;
-    bad |= H5Fclose(h->file) < 0;
+    int err = bad ? errno : 0;
+    if (H5Fclose(h->file) < 0 && !bad) {
+        bad = 1;
+        err = errno;
+    }
+    if (!bad && rename(h->tmp, h->path) != 0) {
+        bad = 1;
+        err = errno;
+    }
     int rc = LASR_OK;
-    if (bad || rename(h->tmp, h->path) != 0) {
+    if (bad) {
         unlink(h->tmp);
-        rc = lasr_error(ctx, LASR_ERR_IO, "%s: cannot finish writing the HDF5 file (disk full?)", h->path);
+        rc = lasr_error(ctx, LASR_ERR_IO, "%s: cannot finish writing the HDF5 file: %s", h->path,
+                        write_reason(err, "HDF5 flush or close failed (disk full?)"));
     }
     free(h);
     *hp = NULL;
@@ -105,6 +136,7 @@ static int write_dataset(lasr_ctx *ctx, lasr_h5 *h, const char *dset, int rank, 
                          hid_t mem_type, hid_t file_type, const void *data, const char *units)
 {
     hsize_t hd[2] = {(hsize_t)dims[0], rank > 1 ? (hsize_t)dims[1] : 1};
+    errno = 0;
     if (make_parents(h->file, dset) < 0)
         return lasr_error(ctx, LASR_ERR_IO, "%s: cannot create groups for %s", h->path, dset);
     hid_t space = H5Screate_simple(rank, hd, NULL);
@@ -126,7 +158,8 @@ static int write_dataset(lasr_ctx *ctx, lasr_h5 *h, const char *dset, int rank, 
     H5Pclose(plist);
     H5Sclose(space);
     if (bad)
-        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot write dataset %s (disk full?)", h->path, dset);
+        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot write dataset %s: %s", h->path, dset,
+                          write_reason(errno, "HDF5 write failed (disk full?)"));
     return LASR_OK;
 }
 

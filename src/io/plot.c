@@ -1,8 +1,11 @@
 /* plot.c — gnuplot script writer and runner (plot.h).  Columns are addressed by name
  * through gnuplot's column("name") with the CSV header, so a script stays valid if
- * columns are added. */
+ * columns are added.  A script that cannot be written is LASR_ERR_IO (the folder or
+ * disk is failing, the run's other outputs would be next); a gnuplot that fails or
+ * crashes only costs the PNG and a log line. */
 #include "lasr/plot.h"
 
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -33,11 +36,12 @@ int lasr_plot_csv(lasr_ctx *ctx, const char *dir, const char *base, const char *
                   const char *x, const char *xlabel, const char *ylabel, const char *title,
                   int n, const lasr_plot_series *series, int log_x, int log_y)
 {
-    char gp[4200];
+    char gp[4200], tmp[4300];
     snprintf(gp, sizeof gp, "%s/%s.gp", dir, base);
-    FILE *f = fopen(gp, "w");
+    snprintf(tmp, sizeof tmp, "%s.tmp", gp); /* renamed into place: never a truncated script */
+    FILE *f = fopen(tmp, "w");
     if (!f)
-        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot write: %m", gp);
+        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot write: %s", tmp, strerror(errno));
     fprintf(f, "# %s.gp — drawn by lasr; run `gnuplot %s.gp` in this folder to redraw %s.png\n", base,
             base, base);
     fprintf(f, "set terminal pngcairo size 900,600 noenhanced\nset output '%s.png'\n", base);
@@ -52,8 +56,15 @@ int lasr_plot_csv(lasr_ctx *ctx, const char *dir, const char *base, const char *
         fprintf(f, "%s'%s' using (column('%s')):(column('%s')*%.17g) with linespoints title '%s'", i ? ", \\\n     " : "",
                 csv_name, x, series[i].column, series[i].scale, series[i].title);
     fprintf(f, "\n");
-    if (fclose(f) != 0)
-        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot write (disk full?)", gp);
+    int err = ferror(f) ? (errno ? errno : EIO) : 0;
+    if (fclose(f) != 0 && !err)
+        err = errno;
+    if (!err && rename(tmp, gp) != 0)
+        err = errno;
+    if (err) {
+        unlink(tmp);
+        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot write: %s", gp, strerror(err));
+    }
     if (!lasr_plot_have_gnuplot())
         return LASR_OK;
     pid_t pid = fork();
@@ -70,9 +81,16 @@ int lasr_plot_csv(lasr_ctx *ctx, const char *dir, const char *base, const char *
         execlp("gnuplot", "gnuplot", name, (char *)NULL);
         _exit(127);
     }
-    int st;
-    waitpid(pid, &st, 0);
-    if (!WIFEXITED(st) || WEXITSTATUS(st) != 0)
+    int st = 0;
+    pid_t w;
+    while ((w = waitpid(pid, &st, 0)) < 0 && errno == EINTR)
+        continue;
+    if (w < 0 || !WIFEXITED(st) || WEXITSTATUS(st) != 0) {
+        /* a gnuplot that failed midway (full disk, killed) leaves a truncated PNG */
+        char png[4200];
+        snprintf(png, sizeof png, "%s/%s.png", dir, base);
+        unlink(png);
         lasr_log(ctx, LASR_LOG_INFO, "gnuplot could not draw %s/%s.png (the script %s.gp is kept)", dir, base, base);
+    }
     return LASR_OK;
 }

@@ -1,7 +1,12 @@
 /* summary.c — summary.json from dotted keys (summary.h).  The object tree is rebuilt
- * from the key prefixes at write time; values are written in insertion order. */
+ * from the key prefixes at write time; values are written in insertion order.
+ * Written as summary.json.tmp, synced and renamed into place (rename is atomic within
+ * a file system, POSIX), so summary.json is either absent or complete even after a
+ * kill or a full disk; any failure is LASR_ERR_IO with the system's reason. */
 #include "lasr/summary.h"
 
+#include <errno.h>
+#include <fcntl.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -214,13 +219,33 @@ static void write_object(FILE *f, const lasr_summary *s, int depth, const char *
     fprintf(f, "\n%*s}", indent, "");
 }
 
+/* fsync the folder holding path, so that the rename is on disk too (best effort:
+ * some file systems refuse fsync on a folder, which is not a failure of the write). */
+static void sync_parent(const char *path)
+{
+    char dir[4200];
+    snprintf(dir, sizeof dir, "%s", path);
+    char *slash = strrchr(dir, '/');
+    if (slash == dir)
+        slash[1] = '\0';
+    else if (slash)
+        *slash = '\0';
+    else
+        snprintf(dir, sizeof dir, ".");
+    int fd = open(dir, O_RDONLY | O_CLOEXEC);
+    if (fd >= 0) {
+        (void)fsync(fd);
+        close(fd);
+    }
+}
+
 int lasr_summary_write(lasr_ctx *ctx, const lasr_summary *s, const char *path)
 {
     char tmp[4200];
     snprintf(tmp, sizeof tmp, "%s.tmp", path);
     FILE *f = fopen(tmp, "w");
     if (!f)
-        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot write: %m", tmp);
+        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot write: %s", tmp, strerror(errno));
     char *done = calloc((size_t)s->n + 1, 1);
     if (!done) {
         fclose(f);
@@ -230,14 +255,20 @@ int lasr_summary_write(lasr_ctx *ctx, const lasr_summary *s, const char *path)
     write_object(f, s, 0, "", 0, done, 0);
     fputc('\n', f);
     free(done);
-    int bad = ferror(f);
-    if (fflush(f) != 0 || fsync(fileno(f)) != 0)
-        bad = 1;
-    if (fclose(f) != 0)
-        bad = 1;
-    if (bad || rename(tmp, path) != 0) {
+    /* The first failing call's errno is the reason reported (ENOSPC, EIO, EDQUOT...). */
+    int err = ferror(f) ? (errno ? errno : EIO) : 0;
+    if (fflush(f) != 0 && !err)
+        err = errno;
+    if (fsync(fileno(f)) != 0 && !err && errno != EINVAL && errno != EROFS)
+        err = errno; /* EINVAL: the file system cannot sync (pipes, some fuse), not a loss */
+    if (fclose(f) != 0 && !err)
+        err = errno;
+    if (!err && rename(tmp, path) != 0)
+        err = errno;
+    if (err) {
         unlink(tmp);
-        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot write the summary (disk full?)", path);
+        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot write the summary: %s", path, strerror(err));
     }
+    sync_parent(path);
     return LASR_OK;
 }

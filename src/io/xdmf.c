@@ -6,9 +6,12 @@
  * every step is such a Spatial collection (geometry shared, fields of that step).
  * ParaView opens both as multiblock data sets.  Particles and facets are separate grids
  * so that no per-particle field has to be padded to the facet vertex count.
+ * Written as "<path>.tmp" and renamed into place, so a kill never leaves a truncated
+ * index; a failed write (full disk) is LASR_ERR_IO with the system's reason.
  */
 #include "lasr/xdmf.h"
 
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -85,7 +88,7 @@ static FILE *begin(lasr_ctx *ctx, const char *xdmf_path, char *tmp, size_t size)
     snprintf(tmp, size, "%s.tmp", xdmf_path);
     FILE *f = fopen(tmp, "w");
     if (!f) {
-        lasr_error(ctx, LASR_ERR_IO, "%s: cannot write: %m", tmp);
+        lasr_error(ctx, LASR_ERR_IO, "%s: cannot write: %s", tmp, strerror(errno));
         return NULL;
     }
     fprintf(f, "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n  <Domain>\n");
@@ -96,11 +99,15 @@ static FILE *begin(lasr_ctx *ctx, const char *xdmf_path, char *tmp, size_t size)
 static int finish(lasr_ctx *ctx, FILE *f, const char *tmp, const char *xdmf_path)
 {
     fprintf(f, "  </Domain>\n</Xdmf>\n");
-    int bad = ferror(f);
-    bad |= fclose(f) != 0;
-    if (bad || rename(tmp, xdmf_path) != 0) {
+    /* stdio buffers: a full disk shows at the latest in fclose; the first errno wins */
+    int err = ferror(f) ? (errno ? errno : EIO) : 0;
+    if (fclose(f) != 0 && !err)
+        err = errno;
+    if (!err && rename(tmp, xdmf_path) != 0)
+        err = errno;
+    if (err) {
         unlink(tmp);
-        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot write (disk full?)", xdmf_path);
+        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot write: %s", xdmf_path, strerror(err));
     }
     return LASR_OK;
 }
