@@ -27,6 +27,7 @@
 #include "lasr/context.h"
 #include "lasr/mech.h"
 #include "lasr/mesh.h"
+#include "lasr/run.h"
 
 #define LASR_CHECKPOINT_VERSION 1
 
@@ -76,5 +77,14 @@ void lasr_checkpoint_destroy(lasr_checkpoint **cp);
 /* FNV-1a 64-bit hash of the mesh's particle positions and diameters, surface flags and
  * facet node pairs: a regenerated mesh must give the same value. */
 uint64_t lasr_checkpoint_mesh_hash(const lasr_mesh *m);
+
+/* Continue a coupled run (src/couple/run_coupled.c) in outdir from `cp`, whose scenario
+ * `s` was loaded from cp->scenario_yaml: the mesh is regenerated and checked
+ * (LASR_ERR_INPUT if it differs), series.csv is rewritten up to the checkpoint and
+ * appended, result.h5 continues from the checkpoint's steps.  Same outputs and return
+ * as lasr_run_coupled. */
+int lasr_run_coupled_restart(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir,
+                             const lasr_checkpoint *cp, lasr_summary *sum, lasr_timings *t,
+                             lasr_progress *p);
 
 #endif

@@ -1,35 +1,26 @@
 /* cmd_run.c — `lasr run` and `lasr study`: validate, pick the runner of the scene's
- * physics, and write summary.json (status, message, version, timings) whatever the
- * outcome once the output folder exists. */
+ * physics, and write summary.json (status ok / failed / interrupted, message, version,
+ * timings) whatever the outcome once the output folder exists.
+ * `lasr run --restart DIR` continues the coupled run in DIR from DIR/checkpoint.h5: the
+ * scenario is the resolved one saved in the checkpoint (no SCENARIO, --set or -o: the
+ * continuation must compute what the first run would have), the outputs continue in DIR,
+ * and summary.json is removed first (it is rewritten at the end).  A folder whose
+ * checkpoint is final and that has its summary.json holds a finished run: refused. */
 #include "cli.h"
+#include "lasr/checkpoint.h"
 #include "lasr/run.h"
 
 #include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 
-/* Validate, run and write summary.json; returns a status, the message left in ctx
- * (not printed); `dir` receives the output folder. */
-static int run_core(lasr_ctx *ctx, const lasr_cli *cli, int study, char *dir, size_t dir_size)
+/* Run `s` (restart from cp if not NULL) into dir and write summary.json. */
+static int execute(lasr_ctx *ctx, const lasr_cli *cli, const lasr_scenario *s, runner_fn run,
+                   const lasr_checkpoint *cp, const char *dir, double t0)
 {
-    double t0 = lasr_wtime();
-    if (cli->restart)
-        return lasr_error(ctx, LASR_ERR_NOT_IMPLEMENTED, "--restart %s: checkpoint and restart are not "
-                          "implemented yet", cli->restart);
-    lasr_scenario *s = NULL;
-    int rc = lasr_scenario_load(ctx, cli->input, cli->n_set, cli->set, &s);
-    if (rc != LASR_OK)
-        return rc;
-    runner_fn run = lasr_app_pick_runner(ctx, s, study);
-    if (!run || lasr_outdir_prepare(ctx, cli, lasr_scn_name(s), dir, dir_size) != LASR_OK) {
-        rc = ctx->status ? ctx->status : LASR_ERR_INPUT;
-        lasr_scenario_destroy(&s);
-        return rc;
-    }
     lasr_summary *sum = NULL;
-    if (lasr_summary_create(&sum) != LASR_OK) {
-        lasr_scenario_destroy(&s);
+    if (lasr_summary_create(&sum) != LASR_OK)
         return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
-    }
     lasr_timings t = {0};
     lasr_progress p;
     lasr_progress_init(&p, cli->progress, cli->quiet);
@@ -37,10 +28,12 @@ static int run_core(lasr_ctx *ctx, const lasr_cli *cli, int study, char *dir, si
     lasr_summary_str(sum, "message", "");
     lasr_summary_str(sum, "lasr_version", LASR_VERSION);
     lasr_summary_str(sum, "scenario", lasr_scn_name(s));
-    rc = run(ctx, s, dir, sum, &t, &p);
+    if (cp)
+        lasr_summary_num(sum, "restarted_from_t_days", cp->t_days);
+    int rc = cp ? lasr_run_coupled_restart(ctx, s, dir, cp, sum, &t, &p) : run(ctx, s, dir, sum, &t, &p);
     lasr_progress_finish(&p);
     if (rc != LASR_OK) {
-        lasr_summary_str(sum, "status", "failed");
+        lasr_summary_str(sum, "status", rc == LASR_INTERRUPTED ? "interrupted" : "failed");
         lasr_summary_str(sum, "message", ctx->message[0] ? ctx->message : lasr_status_message(rc));
     }
     lasr_summary_num(sum, "wall_s", lasr_wtime() - t0);
@@ -51,6 +44,71 @@ static int run_core(lasr_ctx *ctx, const lasr_cli *cli, int study, char *dir, si
     if (rc == LASR_OK)
         rc = wrc;
     lasr_summary_destroy(&sum);
+    return rc;
+}
+
+/* `lasr run --restart DIR`. */
+static int restart(lasr_ctx *ctx, const lasr_cli *cli, char *dir, size_t dir_size, double t0)
+{
+    if (cli->input || cli->n_set > 0 || cli->outdir)
+        return lasr_error(ctx, LASR_ERR_INPUT,
+                          "--restart %s continues the run saved there with its own scenario: give no "
+                          "scenario file, --set or -o",
+                          cli->restart);
+    snprintf(dir, dir_size, "%s", cli->restart);
+    char path[4200];
+    snprintf(path, sizeof path, "%s/checkpoint.h5", dir);
+    lasr_checkpoint *cp = NULL;
+    int rc = lasr_checkpoint_read(ctx, path, &cp);
+    if (rc != LASR_OK)
+        return rc == LASR_ERR_IO && access(path, F_OK) != 0
+                   ? lasr_error(ctx, LASR_ERR_INPUT, "--restart %s: no checkpoint.h5 there", dir)
+                   : rc;
+    snprintf(path, sizeof path, "%s/summary.json", dir);
+    if (cp->final && access(path, F_OK) == 0) {
+        lasr_checkpoint_destroy(&cp);
+        return lasr_error(ctx, LASR_ERR_INPUT, "--restart %s: the run there is finished (final checkpoint and "
+                          "summary.json)", dir);
+    }
+    lasr_scenario *s = NULL;
+    rc = lasr_scenario_load_string(ctx, cp->scenario_yaml, cp->scenario_name, 0, NULL, &s);
+    runner_fn run = rc == LASR_OK ? lasr_app_pick_runner(ctx, s, 0) : NULL;
+    if (rc == LASR_OK && run != lasr_run_coupled)
+        rc = ctx->status ? ctx->status
+                         : lasr_error(ctx, LASR_ERR_INPUT, "--restart %s: the checkpoint's scene is not a coupled "
+                                      "run", dir);
+    if (rc == LASR_OK && access(dir, W_OK) != 0)
+        rc = lasr_error(ctx, LASR_ERR_IO, "--restart %s: the folder is not writable", dir);
+    if (rc == LASR_OK) {
+        /* the old summary (an interrupted or failed run) no longer describes the folder */
+        unlink(path);
+        rc = execute(ctx, cli, s, run, cp, dir, t0);
+    }
+    lasr_scenario_destroy(&s);
+    lasr_checkpoint_destroy(&cp);
+    return rc;
+}
+
+/* Validate, run and write summary.json; returns a status, the message left in ctx
+ * (not printed); `dir` receives the output folder. */
+static int run_core(lasr_ctx *ctx, const lasr_cli *cli, int study, char *dir, size_t dir_size)
+{
+    double t0 = lasr_wtime();
+    if (cli->restart && study)
+        return lasr_error(ctx, LASR_ERR_INPUT, "--restart: not an option of lasr study");
+    if (cli->restart)
+        return restart(ctx, cli, dir, dir_size, t0);
+    lasr_scenario *s = NULL;
+    int rc = lasr_scenario_load(ctx, cli->input, cli->n_set, cli->set, &s);
+    if (rc != LASR_OK)
+        return rc;
+    runner_fn run = lasr_app_pick_runner(ctx, s, study);
+    if (!run || lasr_outdir_prepare(ctx, cli, lasr_scn_name(s), dir, dir_size) != LASR_OK) {
+        rc = ctx->status ? ctx->status : LASR_ERR_INPUT;
+        lasr_scenario_destroy(&s);
+        return rc;
+    }
+    rc = execute(ctx, cli, s, run, NULL, dir, t0);
     lasr_scenario_destroy(&s);
     return rc;
 }
@@ -63,7 +121,8 @@ static int run_or_study(lasr_ctx *ctx, const lasr_cli *cli, int study)
     if (rc != LASR_OK)
         return lasr_cli_fail(ctx, rc);
     if (!cli->quiet)
-        printf("lasr %s: %s -> %s (%.2f s)\n", study ? "study" : "run", cli->input, dir, lasr_wtime() - t0);
+        printf("lasr %s: %s -> %s (%.2f s)\n", study ? "study" : "run", cli->restart ? "restart" : cli->input, dir,
+               lasr_wtime() - t0);
     return 0;
 }
 

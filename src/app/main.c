@@ -1,9 +1,14 @@
 /* main.c — the lasr command line (interface.md): subcommand dispatch and options.
  * run, study and sweep install the SIGINT/SIGTERM handlers (interrupt.h): the first
  * signal stops the run after its current step with valid outputs and exit code
- * 128 + signal; a second one kills at once. */
+ * 128 + signal; a second one kills at once.
+ * HDF5's exit-time cleanup is switched off (H5dont_atexit, before any other HDF5 call):
+ * every file is closed explicitly, and after a file whose close failed (full disk) the
+ * HDF5 1.10 cleanup crashes on it at exit, turning exit code 4 into a SIGSEGV. */
 #include "cli.h"
 #include "lasr/interrupt.h"
+
+#include <hdf5.h>
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -15,6 +20,7 @@ static const char usage[] =
     "usage:\n"
     "  lasr run      SCENARIO.yaml [-o DIR] [--set KEY=VALUE]... [--force] [--quiet]\n"
     "                              [--progress auto|always|never]\n"
+    "  lasr run      --restart DIR [--quiet]         continue a coupled run from DIR/checkpoint.h5\n"
     "  lasr check    SCENARIO.yaml [--set KEY=VALUE]...   validate only, writes nothing\n"
     "  lasr mesh     SCENARIO.yaml -o DIR [--set ...]     mesostructure only: mesh.h5, mesh.xdmf\n"
     "  lasr study    SCENARIO.yaml -o DIR [--set ...]     error against run time (chemistry scenes)\n"
@@ -112,6 +118,7 @@ static int parse_options(int argc, char **argv, lasr_cli *cli)
 
 int main(int argc, char **argv)
 {
+    H5dont_atexit();
     if (argc < 2)
         return usage_error("no command given%s", "");
     if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0 || strcmp(argv[1], "help") == 0) {
@@ -142,7 +149,8 @@ int main(int argc, char **argv)
     for (size_t k = 0; k < sizeof commands / sizeof commands[0]; k++) {
         if (strcmp(argv[1], commands[k].name) != 0)
             continue;
-        if (commands[k].needs_input && !cli.input)
+        /* `lasr run --restart DIR` takes its scenario from the checkpoint */
+        if (commands[k].needs_input && !cli.input && !(cli.restart && strcmp(argv[1], "run") == 0))
             return usage_error("lasr %s needs a scenario file", argv[1]);
         lasr_ctx *ctx;
         if (lasr_ctx_create(&ctx) != LASR_OK) {

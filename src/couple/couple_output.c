@@ -3,45 +3,209 @@
  * result.h5: /mesh (lasr_h5_write_mesh without the facet detail), /steps/NNNNNN/
  * {displacement, rotation, reaction_degree, water} per particle and {eigenstrain,
  * traction, crack_opening (cracking law only)} per facet (traction columns σ_N, σ_M, σ_L),
- * /series/<column>, /provenance.
- * The file lives as result.h5.tmp until closed, so a killed run never leaves a
- * truncated result.h5 behind. */
+ * /series/<column>, /provenance; every dataset has a "units" attribute.
+ *
+ * Valid after a kill at any moment (issue 8).  The mesh and provenance are written first
+ * (lasr_h5: temporary + rename) as result.h5; the steps then go to a live copy,
+ * result.h5.tmp, opened with raw HDF5.  At each checkpoint the series so far is written
+ * into the live file, the file is flushed (H5Fflush: after it the bytes on disk are a
+ * complete HDF5 file; the default file format has no "open for writing" mark in its
+ * superblock), copied to result.h5.pub, fsync'ed and renamed over result.h5.  At the end
+ * the live file is closed and renamed into place.  So result.h5 is always a complete
+ * file: the mesh alone, the state of the last checkpoint, or the finished run.  A restart
+ * copies result.h5 back to the live file and drops the steps written after its checkpoint
+ * (they are recomputed).  The copy costs one read and write of the file per checkpoint;
+ * checkpoints are minutes apart by default (keys_couple.c).
+ * Per-step fields are stored uncompressed (floating-point noise compresses poorly and
+ * slowly). */
+#define _POSIX_C_SOURCE 200809L
 #include "couple_output.h"
 
+#include "lasr/h5.h"
 #include "lasr/run.h"
 #include "lasr/xdmf.h"
 
+#include <fcntl.h>
+#include <hdf5.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
-int lasr_couple_output_open(lasr_ctx *ctx, lasr_couple_output *o, const char *dir, const lasr_mesh *m,
-                            const lasr_scenario *s)
+/* Copy file src to dst (created or truncated) and fsync it; 0 on success. */
+static int copy_file(const char *src, const char *dst)
+{
+    int in = open(src, O_RDONLY);
+    if (in < 0)
+        return -1;
+    int out = open(dst, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (out < 0) {
+        close(in);
+        return -1;
+    }
+    static const size_t chunk = 1 << 20;
+    char *buf = malloc(chunk);
+    int bad = !buf;
+    while (!bad) {
+        ssize_t r = read(in, buf, chunk);
+        if (r < 0) {
+            bad = 1;
+            break;
+        }
+        if (r == 0)
+            break;
+        for (ssize_t done = 0; done < r;) {
+            ssize_t w = write(out, buf + done, (size_t)(r - done));
+            if (w < 0) {
+                bad = 1;
+                break;
+            }
+            done += w;
+        }
+    }
+    free(buf);
+    bad |= fsync(out) != 0;
+    bad |= close(out) != 0;
+    close(in);
+    return bad ? -1 : 0;
+}
+
+static int alloc_buffers(lasr_ctx *ctx, lasr_couple_output *o, const char *dir, const lasr_mesh *m, int cap)
 {
     memset(o, 0, sizeof *o);
+    o->file = -1;
     snprintf(o->dir, sizeof o->dir, "%s", dir);
     o->m = m;
     int64_t big = m->n_particles > m->n_facets ? m->n_particles : m->n_facets;
     o->buf = malloc((size_t)(3 * big + 1) * sizeof *o->buf);
-    o->cap = 64;
+    o->cap = cap < 64 ? 64 : cap;
     o->t = malloc((size_t)o->cap * sizeof *o->t);
     if (!o->buf || !o->t) {
         lasr_couple_output_abort(o);
         return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory for the output buffers");
     }
+    return LASR_OK;
+}
+
+/* Copy result.h5 to the live file and open it for writing. */
+static int open_live(lasr_ctx *ctx, lasr_couple_output *o)
+{
+    char path[4200], live[4200];
+    snprintf(path, sizeof path, "%s/result.h5", o->dir);
+    snprintf(live, sizeof live, "%s/result.h5.tmp", o->dir);
+    if (copy_file(path, live) != 0) {
+        unlink(live);
+        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot copy to %s (disk full?)", path, live);
+    }
+    o->file = H5Fopen(live, H5F_ACC_RDWR, H5P_DEFAULT);
+    if (o->file < 0) {
+        unlink(live);
+        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot open for writing", live);
+    }
+    return LASR_OK;
+}
+
+int lasr_couple_output_open(lasr_ctx *ctx, lasr_couple_output *o, const char *dir, const lasr_mesh *m,
+                            const lasr_scenario *s)
+{
+    int rc = alloc_buffers(ctx, o, dir, m, 64);
+    if (rc)
+        return rc;
     char path[4200];
     snprintf(path, sizeof path, "%s/result.h5", dir);
-    int rc = lasr_h5_create(ctx, path, &o->h5);
+    lasr_h5 *h5 = NULL;
+    rc = lasr_h5_create(ctx, path, &h5);
     if (rc == LASR_OK)
-        rc = lasr_h5_write_mesh(ctx, o->h5, m, 0);
+        rc = lasr_h5_write_mesh(ctx, h5, m, 0);
     if (rc == LASR_OK)
-        rc = lasr_scene_write_provenance(ctx, o->h5, s);
-    /* Per-step fields of floating-point noise compress poorly and slowly: store them raw. */
+        rc = lasr_scene_write_provenance(ctx, h5, s);
     if (rc == LASR_OK)
-        lasr_h5_set_compression(o->h5, 0);
+        rc = lasr_h5_close(ctx, &h5);
+    else
+        lasr_h5_abort(&h5);
+    if (rc == LASR_OK)
+        rc = open_live(ctx, o);
     if (rc != LASR_OK)
         lasr_couple_output_abort(o);
     return rc;
+}
+
+int lasr_couple_output_resume(lasr_ctx *ctx, lasr_couple_output *o, const char *dir, const lasr_mesh *m,
+                              int n_steps, const double *t_days)
+{
+    int rc = alloc_buffers(ctx, o, dir, m, n_steps + 1);
+    if (rc == LASR_OK)
+        rc = open_live(ctx, o);
+    if (rc != LASR_OK) {
+        lasr_couple_output_abort(o);
+        return rc;
+    }
+    char g[64];
+    for (int i = 0; i < n_steps; i++) {
+        snprintf(g, sizeof g, "/steps/%06d", i);
+        if (H5Lexists(o->file, "/steps", H5P_DEFAULT) <= 0 || H5Lexists(o->file, g, H5P_DEFAULT) <= 0) {
+            lasr_couple_output_abort(o);
+            return lasr_error(ctx, LASR_ERR_INPUT,
+                              "%s/result.h5 holds %d field steps, the checkpoint needs %d: it is not the "
+                              "result file of this run",
+                              dir, i, n_steps);
+        }
+        o->t[i] = t_days[i];
+    }
+    o->n_steps = n_steps;
+    int bad = 0;
+    for (int i = n_steps;; i++) {
+        snprintf(g, sizeof g, "/steps/%06d", i);
+        if (H5Lexists(o->file, g, H5P_DEFAULT) <= 0)
+            break;
+        bad |= H5Ldelete(o->file, g, H5P_DEFAULT) < 0;
+    }
+    if (H5Lexists(o->file, "/series", H5P_DEFAULT) > 0)
+        bad |= H5Ldelete(o->file, "/series", H5P_DEFAULT) < 0;
+    if (bad) {
+        lasr_couple_output_abort(o);
+        return lasr_error(ctx, LASR_ERR_IO, "%s/result.h5.tmp: cannot drop the steps after the checkpoint", dir);
+    }
+    return LASR_OK;
+}
+
+static int str_attr(hid_t obj, const char *name, const char *value)
+{
+    hid_t type = H5Tcopy(H5T_C_S1);
+    if (type < 0)
+        return -1;
+    hid_t space = H5Screate(H5S_SCALAR);
+    int bad = H5Tset_size(type, strlen(value) + 1) < 0 || space < 0;
+    hid_t a = bad ? -1 : H5Acreate2(obj, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
+    bad = bad || a < 0 || H5Awrite(a, type, value) < 0;
+    if (a >= 0)
+        H5Aclose(a);
+    if (space >= 0)
+        H5Sclose(space);
+    H5Tclose(type);
+    return bad ? -1 : 0;
+}
+
+/* A double dataset (rank 1 or 2, intermediate groups created) with its "units". */
+static int write_f64(lasr_ctx *ctx, lasr_couple_output *o, const char *path, int rank, int64_t d0, int64_t d1,
+                     const double *data, const char *units)
+{
+    hsize_t dims[2] = {(hsize_t)d0, (hsize_t)d1};
+    hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
+    int bad = lcpl < 0 || H5Pset_create_intermediate_group(lcpl, 1) < 0;
+    hid_t sp = bad ? -1 : H5Screate_simple(rank, dims, NULL);
+    hid_t d = sp < 0 ? -1 : H5Dcreate2(o->file, path, H5T_IEEE_F64LE, sp, lcpl, H5P_DEFAULT, H5P_DEFAULT);
+    bad = bad || d < 0;
+    if (!bad && d0 > 0 && (rank == 1 || d1 > 0))
+        bad = H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0;
+    bad = bad || str_attr(d, "units", units) < 0;
+    if (d >= 0)
+        H5Dclose(d);
+    if (sp >= 0)
+        H5Sclose(sp);
+    if (lcpl >= 0)
+        H5Pclose(lcpl);
+    return bad ? lasr_error(ctx, LASR_ERR_IO, "%s/result.h5: cannot write %s (disk full?)", o->dir, path) : LASR_OK;
 }
 
 /* Columns [c0, c0+3) of the 6-DOF vector q as an n × 3 array in o->buf. */
@@ -60,33 +224,43 @@ int lasr_couple_output_step(lasr_ctx *ctx, lasr_couple_output *o, double t_days,
 {
     const lasr_mesh *m = o->m;
     int64_t np = m->n_particles, nf = m->n_facets;
-    int64_t d_p3[2] = {np, 3}, d_p[1] = {np}, d_f3[2] = {nf, 3}, d_f[1] = {nf};
     char g[64], path[128];
     snprintf(g, sizeof g, "/steps/%06d", o->n_steps);
     int rc;
 #define DSET(name) (snprintf(path, sizeof path, "%s/%s", g, name), path)
-    if ((rc = lasr_h5_write_f64(ctx, o->h5, DSET("displacement"), 2, d_p3, dof_block(o, q, 0), "mm")))
+    if ((rc = write_f64(ctx, o, DSET("displacement"), 2, np, 3, dof_block(o, q, 0), "mm")))
         return rc;
-    if ((rc = lasr_h5_write_f64(ctx, o->h5, DSET("rotation"), 2, d_p3, dof_block(o, q, 3), "rad")))
+    if ((rc = write_f64(ctx, o, DSET("rotation"), 2, np, 3, dof_block(o, q, 3), "rad")))
         return rc;
-    if ((rc = lasr_h5_write_f64(ctx, o->h5, DSET("reaction_degree"), 1, d_p, alpha, "-")))
+    if ((rc = write_f64(ctx, o, DSET("reaction_degree"), 1, np, 0, alpha, "-")))
         return rc;
-    if ((rc = lasr_h5_write_f64(ctx, o->h5, DSET("water"), 1, d_p, water, "kg")))
+    if ((rc = write_f64(ctx, o, DSET("water"), 1, np, 0, water, "kg")))
         return rc;
-    if ((rc = lasr_h5_write_f64(ctx, o->h5, DSET("eigenstrain"), 1, d_f, eps0, "-")))
+    if ((rc = write_f64(ctx, o, DSET("eigenstrain"), 1, nf, 0, eps0, "-")))
         return rc;
     for (int64_t f = 0; f < nf; f++) {
         o->buf[3 * f] = sig_N[f];
         o->buf[3 * f + 1] = sig_M[f];
         o->buf[3 * f + 2] = sig_L[f];
     }
-    if ((rc = lasr_h5_write_f64(ctx, o->h5, DSET("traction"), 2, d_f3, o->buf, "MPa")))
+    if ((rc = write_f64(ctx, o, DSET("traction"), 2, nf, 3, o->buf, "MPa")))
         return rc;
-    if (crack_opening && (rc = lasr_h5_write_f64(ctx, o->h5, DSET("crack_opening"), 1, d_f, crack_opening, "mm")))
+    if (crack_opening && (rc = write_f64(ctx, o, DSET("crack_opening"), 1, nf, 0, crack_opening, "mm")))
         return rc;
 #undef DSET
-    if ((rc = lasr_h5_attr_f64(ctx, o->h5, g, "t_days", t_days)))
-        return rc;
+    hid_t gid = H5Gopen2(o->file, g, H5P_DEFAULT);
+    double tv = t_days;
+    hid_t sp = H5Screate(H5S_SCALAR);
+    hid_t a = gid < 0 || sp < 0 ? -1 : H5Acreate2(gid, "t_days", H5T_IEEE_F64LE, sp, H5P_DEFAULT, H5P_DEFAULT);
+    int bad = a < 0 || H5Awrite(a, H5T_NATIVE_DOUBLE, &tv) < 0;
+    if (a >= 0)
+        H5Aclose(a);
+    if (sp >= 0)
+        H5Sclose(sp);
+    if (gid >= 0)
+        H5Gclose(gid);
+    if (bad)
+        return lasr_error(ctx, LASR_ERR_IO, "%s/result.h5: cannot write the time of %s", o->dir, g);
     if (o->n_steps == o->cap) {
         double *nt = realloc(o->t, (size_t)(2 * o->cap) * sizeof *nt);
         if (!nt)
@@ -98,13 +272,16 @@ int lasr_couple_output_step(lasr_ctx *ctx, lasr_couple_output *o, double t_days,
     return LASR_OK;
 }
 
-int lasr_couple_output_close(lasr_ctx *ctx, lasr_couple_output *o, int n_rows, int n_cols,
-                             const char *const *cols, const double *rows, int with_crack)
+/* /series/<column> for the rows so far, replacing an earlier /series. */
+static int write_series(lasr_ctx *ctx, lasr_couple_output *o, int n_rows, int n_cols, const char *const *cols,
+                        const double *rows, int with_crack)
 {
-    int rc = LASR_OK;
+    if (H5Lexists(o->file, "/series", H5P_DEFAULT) > 0 && H5Ldelete(o->file, "/series", H5P_DEFAULT) < 0)
+        return lasr_error(ctx, LASR_ERR_IO, "%s/result.h5: cannot replace /series", o->dir);
     double *col = malloc((size_t)(n_rows + 1) * sizeof *col);
     if (!col)
-        rc = lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
+        return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
+    int rc = LASR_OK;
     for (int c = 0; rc == LASR_OK && c < n_cols; c++) {
         if (!with_crack && strcmp(cols[c], "cracked_facet_fraction") == 0)
             continue;
@@ -112,19 +289,18 @@ int lasr_couple_output_close(lasr_ctx *ctx, lasr_couple_output *o, int n_rows, i
             col[r] = rows[r * n_cols + c];
         char path[160];
         snprintf(path, sizeof path, "/series/%s", cols[c]);
-        int64_t n = n_rows;
         const char *unit = strncmp(cols[c], "t_", 2) == 0 ? "day"
                            : strcmp(cols[c], "T_C") == 0 ? "degC"
                            : strcmp(cols[c], "wall_s") == 0 ? "s"
                            : strstr(cols[c], "kg_m3") ? "kg/m3" : "-";
-        rc = lasr_h5_write_f64(ctx, o->h5, path, 1, &n, col, unit);
+        rc = write_f64(ctx, o, path, 1, n_rows, 0, col, unit);
     }
     free(col);
-    if (rc != LASR_OK) {
-        lasr_couple_output_abort(o);
-        return rc;
-    }
-    rc = lasr_h5_close(ctx, &o->h5);
+    return rc;
+}
+
+static int write_xdmf(lasr_ctx *ctx, const lasr_couple_output *o, int with_crack)
+{
     static const lasr_xdmf_field pstat[] = {
         {"diameter", 0, 1, "/mesh/particles/diameter"},
         {"boundary", 0, 1, "/mesh/particles/boundary"},
@@ -142,24 +318,73 @@ int lasr_couple_output_close(lasr_ctx *ctx, lasr_couple_output *o, int n_rows, i
         {"crack_opening", 1, 1, "/steps/%06d/crack_opening"},
     };
     char path[4200];
-    if (rc == LASR_OK) {
-        snprintf(path, sizeof path, "%s/result.xdmf", o->dir);
-        rc = lasr_xdmf_write_series(ctx, path, "result.h5", o->m, 0, 2, pstat, o->n_steps, o->t, 4, pfields);
-    }
+    snprintf(path, sizeof path, "%s/result.xdmf", o->dir);
+    int rc = lasr_xdmf_write_series(ctx, path, "result.h5", o->m, 0, 2, pstat, o->n_steps, o->t, 4, pfields);
     if (rc == LASR_OK) {
         snprintf(path, sizeof path, "%s/result_facets.xdmf", o->dir);
         rc = lasr_xdmf_write_series(ctx, path, "result.h5", o->m, 1, 1, fstat, o->n_steps, o->t,
                                      with_crack ? 3 : 2, ffields);
     }
+    return rc;
+}
+
+int lasr_couple_output_publish(lasr_ctx *ctx, lasr_couple_output *o, int n_rows, int n_cols,
+                               const char *const *cols, const double *rows, int with_crack)
+{
+    int rc = write_series(ctx, o, n_rows, n_cols, cols, rows, with_crack);
+    if (rc)
+        return rc;
+    char live[4200], pub[4200], path[4200];
+    snprintf(live, sizeof live, "%s/result.h5.tmp", o->dir);
+    snprintf(pub, sizeof pub, "%s/result.h5.pub", o->dir);
+    snprintf(path, sizeof path, "%s/result.h5", o->dir);
+    if (H5Fflush(o->file, H5F_SCOPE_GLOBAL) < 0 || copy_file(live, pub) != 0 || rename(pub, path) != 0) {
+        unlink(pub);
+        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot publish the results so far (disk full?)", path);
+    }
+    return write_xdmf(ctx, o, with_crack);
+}
+
+int lasr_couple_output_close(lasr_ctx *ctx, lasr_couple_output *o, int n_rows, int n_cols,
+                             const char *const *cols, const double *rows, int with_crack)
+{
+    int rc = write_series(ctx, o, n_rows, n_cols, cols, rows, with_crack);
+    if (rc != LASR_OK) {
+        lasr_couple_output_abort(o);
+        return rc;
+    }
+    char live[4200], path[4200];
+    snprintf(live, sizeof live, "%s/result.h5.tmp", o->dir);
+    snprintf(path, sizeof path, "%s/result.h5", o->dir);
+    int bad = H5Fflush(o->file, H5F_SCOPE_GLOBAL) < 0;
+    bad |= H5Fclose(o->file) < 0;
+    o->file = -1;
+    if (!bad) {
+        int fd = open(live, O_RDONLY);
+        bad = fd < 0 || fsync(fd) != 0;
+        if (fd >= 0)
+            close(fd);
+    }
+    if (bad || rename(live, path) != 0) {
+        unlink(live);
+        rc = lasr_error(ctx, LASR_ERR_IO, "%s: cannot finish writing the HDF5 file (disk full?)", path);
+    }
+    if (rc == LASR_OK)
+        rc = write_xdmf(ctx, o, with_crack);
     free(o->buf);
-    free(o->t);
-    o->buf = o->t = NULL;
+    o->buf = NULL;
     return rc;
 }
 
 void lasr_couple_output_abort(lasr_couple_output *o)
 {
-    lasr_h5_abort(&o->h5);
+    if (o->file >= 0) {
+        H5Fclose(o->file);
+        char live[4200];
+        snprintf(live, sizeof live, "%s/result.h5.tmp", o->dir);
+        unlink(live);
+    }
+    o->file = -1;
     free(o->buf);
     free(o->t);
     o->buf = o->t = NULL;

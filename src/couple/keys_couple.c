@@ -1,5 +1,7 @@
 /* keys_couple.c — scenario keys of the staggered chemo-mechanical loop (asr.md §7):
- * slow-time step control and the passive restraint of the specimen. */
+ * slow-time step control, the passive restraint of the specimen, and checkpoints (issue 8:
+ * synchronisation points counted in coupling steps so that a restart is bit-identical,
+ * the file written at a point once enough wall time has passed; run_coupled.c). */
 #include "lasr/schema.h"
 
 const lasr_key_def lasr_keys_couple[] = {
@@ -17,6 +19,14 @@ const lasr_key_def lasr_keys_couple[] = {
      "passive lateral restraint by a steel ring around a cylinder (0 = none)"},
     {"loading.ring_E_MPa", LASR_T_DOUBLE, "200000", 1, 1e7, 0, "MPa", NULL,
      "Young's modulus of the restraining ring"},
+    {"checkpoint.every_steps", LASR_T_INT, "20", 0, 1e9, 0, "-", NULL,
+     "every this many coupling steps the run restarts CVODE's BDF history and the Newton "
+     "factorization, so that a checkpoint written there restarts bit-identically (0 = no "
+     "periodic checkpoints; the final one is always written)"},
+    {"checkpoint.every_minutes", LASR_T_DOUBLE, "10", 0, 1e6, 0, "min", NULL,
+     "wall time between checkpoints: written at the first checkpoint.every_steps point after "
+     "this much time since the last (0 = at every point); DIR/checkpoint.h5, continued by "
+     "lasr run --restart DIR"},
     {"study.d_min_ladder", LASR_T_BOOL, "false", 0, 0, 0, "", NULL,
      "lasr study of a coupled scene also varies d_min (2 and 1.5 times the scene's; new mesostructures)"},
     {NULL, 0, NULL, 0, 0, 0, NULL, NULL, NULL},

@@ -28,15 +28,32 @@
  * crack opening exceeds output.crack_opening_mm) and result.h5 the crack opening.
  * Mechanics feeds nothing back into the chemistry in this model (Alnaggar et al. 2013
  * as implemented here): the gel swells the same whatever the confinement.
+ *
+ * Checkpoints (issue 8; checkpoint.h).  Every checkpoint.every_steps coupling steps is a
+ * synchronisation point: CVODE restarts its BDF history there (lasr_chem_reinit) and the
+ * Newton driver drops its kept factorization (lasr_newton_forget), so that the state
+ * saved there (DOFs, eigenstrains, facet history, CVODE state and counters, step size,
+ * output counters, series rows) determines everything after it.  A run restarted from a
+ * checkpoint (lasr_run_coupled_restart: lasr_chem_set_state, lasr_newton_set_history)
+ * therefore takes bit-identically the steps the uninterrupted run takes.  The points are
+ * counted in steps, never in wall time, so the trajectory does not depend on timing; the
+ * file is written at a point once checkpoint.every_minutes of wall time have passed since
+ * the last one, and always at the end of a finished run (final) and after a stop on
+ * SIGINT/SIGTERM.  A stop between synchronisation points saves the current step and the
+ * restart resets there: its later rows then agree with the uninterrupted run to the
+ * solver tolerances, not bitwise.  Before each checkpoint result.h5 is published
+ * complete (couple_output.c), so result.h5 always holds at least the checkpoint's steps.
  */
 #include "lasr/run.h"
 
 #include "asr_alnaggar2013.h"
 #include "couple_output.h"
 #include "scene_law.h"
+#include "lasr/checkpoint.h"
 #include "lasr/chem.h"
 #include "lasr/csv.h"
 #include "lasr/geom.h"
+#include "lasr/interrupt.h"
 #include "lasr/mech.h"
 #include "lasr/plot.h"
 #include "run_chem.h"
@@ -311,6 +328,34 @@ static double crack_fraction(coupled *c)
     return (double)n / (double)m->n_facets;
 }
 
+/* One series row (N_COLS values) to series.csv. */
+static int csv_row(lasr_ctx *ctx, const coupled *c, lasr_csv *csv, const double *row)
+{
+    if (c->law.inelastic)
+        return lasr_csv_row(ctx, csv, row);
+    /* The elastic law cannot crack: the column is left out (interface.md). */
+    double short_row[N_COLS - 1];
+    memcpy(short_row, row, C_CRACK * sizeof(double));
+    short_row[C_CRACK] = row[C_WALL];
+    return lasr_csv_row(ctx, csv, short_row);
+}
+
+/* Room for one more row in c->rows. */
+static int grow_rows(lasr_ctx *ctx, coupled *c, int need)
+{
+    if (need <= c->cap_rows)
+        return LASR_OK;
+    int cap = c->cap_rows ? c->cap_rows : 128;
+    while (cap < need)
+        cap *= 2;
+    double *r = realloc(c->rows, (size_t)cap * N_COLS * sizeof(double));
+    if (!r)
+        return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
+    c->rows = r;
+    c->cap_rows = cap;
+    return LASR_OK;
+}
+
 static int add_row(lasr_ctx *ctx, coupled *c, lasr_csv *csv, double t, double wall)
 {
     double eps[3];
@@ -326,14 +371,8 @@ static int add_row(lasr_ctx *ctx, coupled *c, lasr_csv *csv, double t, double wa
         sa += w * c->alpha[c->agg[k]];
         sM += c->water[c->agg[k]];
     }
-    if (c->n_rows == c->cap_rows) {
-        int cap = c->cap_rows ? 2 * c->cap_rows : 128;
-        double *r = realloc(c->rows, (size_t)cap * N_COLS * sizeof(double));
-        if (!r)
-            return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
-        c->rows = r;
-        c->cap_rows = cap;
-    }
+    if ((rc = grow_rows(ctx, c, c->n_rows + 1)))
+        return rc;
     double *row = c->rows + (size_t)c->n_rows * N_COLS;
     row[C_T] = t;
     row[C_TC] = e.T_K - 273.15;
@@ -346,13 +385,7 @@ static int add_row(lasr_ctx *ctx, coupled *c, lasr_csv *csv, double t, double wa
     row[C_CRACK] = c->law.inelastic ? crack_fraction(c) : 0.0;
     row[C_WALL] = wall;
     c->n_rows++;
-    if (c->law.inelastic)
-        return lasr_csv_row(ctx, csv, row);
-    /* The elastic law cannot crack: the column is left out (interface.md). */
-    double short_row[N_COLS - 1];
-    memcpy(short_row, row, C_CRACK * sizeof(double));
-    short_row[C_CRACK] = wall;
-    return lasr_csv_row(ctx, csv, short_row);
+    return csv_row(ctx, c, csv, row);
 }
 
 static void fill_summary(coupled *c, lasr_summary *sum)
@@ -399,16 +432,132 @@ static void add_mech_timings(coupled *c, lasr_timings *t)
     lasr_timings_add(t, "solve", ns->t_solve);
 }
 
-int lasr_run_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir, lasr_summary *sum,
-                     lasr_timings *t, lasr_progress *p)
+/* The loop's step control, saved in checkpoints. */
+typedef struct loop_state {
+    double time, dt;
+    int64_t k_out, n_out;
+} loop_state;
+
+/* Everything a restart needs, into DIR/checkpoint.h5 (checkpoint.h). */
+static int write_checkpoint(lasr_ctx *ctx, const coupled *c, const lasr_scenario *s, const loop_state *ls,
+                            const lasr_couple_output *out, const char *outdir, int final)
+{
+    const lasr_mesh *m = c->mesh;
+    int n_hist = lasr_newton_n_hist(c->nt);
+    int nb = lasr_chem_n_state(c->chem);
+    lasr_checkpoint *cp = NULL;
+    int rc = lasr_checkpoint_alloc(ctx, m->n_particles, m->n_facets, n_hist, c->sc.n, nb, c->n_rows, N_COLS,
+                                   out->n_steps, &cp);
+    if (rc)
+        return rc;
+    cp->final = final;
+    cp->t_days = ls->time;
+    cp->scenario_yaml = lasr_scn_resolved_yaml(s);
+    cp->scenario_name = strdup(lasr_scn_name(s));
+    int bad = !cp->scenario_yaml || !cp->scenario_name;
+    for (int k = 0; k < N_COLS; k++)
+        bad |= !(cp->col_names[k] = strdup(cols_all[k]));
+    if (bad) {
+        lasr_checkpoint_destroy(&cp);
+        return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
+    }
+    cp->mesh_hash = lasr_checkpoint_mesh_hash(m);
+    memcpy(cp->q, c->q_last, (size_t)lasr_mech_ndof(c->me) * sizeof(double));
+    if (n_hist > 0)
+        memcpy(cp->history, lasr_newton_history(c->nt), (size_t)n_hist * (size_t)m->n_facets * sizeof(double));
+    memcpy(cp->eps0, c->eps0_last, (size_t)m->n_facets * sizeof(double));
+    memcpy(cp->eps_ref, c->eps_ref, sizeof c->eps_ref);
+    cp->newton_stats = *lasr_newton_get_stats(c->nt);
+    memcpy(cp->chem_state, lasr_chem_state(c->chem), (size_t)c->sc.n * (size_t)nb * sizeof(double));
+    lasr_chem_get_stats(c->chem, &cp->chem_stats);
+    cp->dt_days = ls->dt;
+    cp->steps = c->steps;
+    cp->substeps = c->substeps;
+    cp->k_out = ls->k_out;
+    cp->n_out = ls->n_out;
+    memcpy(cp->rows, c->rows, (size_t)c->n_rows * N_COLS * sizeof(double));
+    memcpy(cp->field_t, out->t, (size_t)out->n_steps * sizeof(double));
+    char path[4200];
+    snprintf(path, sizeof path, "%s/checkpoint.h5", outdir);
+    rc = lasr_checkpoint_write(ctx, path, cp);
+    lasr_checkpoint_destroy(&cp);
+    return rc;
+}
+
+/* Does the checkpoint belong to this freshly set-up scene?  The mesh, regenerated from
+ * the saved scenario, must be the one of the checkpoint (same build, same input). */
+static int check_fit(lasr_ctx *ctx, const coupled *c, const lasr_checkpoint *cp)
+{
+    const lasr_mesh *m = c->mesh;
+    if (cp->n_particles != m->n_particles || cp->n_facets != m->n_facets ||
+        cp->mesh_hash != lasr_checkpoint_mesh_hash(m))
+        return lasr_error(ctx, LASR_ERR_INPUT,
+                          "the checkpoint's mesh (%lld particles, %lld facets) is not the one regenerated from "
+                          "its scenario (%lld particles, %lld facets%s): another build or mesostructure input?",
+                          (long long)cp->n_particles, (long long)cp->n_facets, (long long)m->n_particles,
+                          (long long)m->n_facets,
+                          cp->n_particles == m->n_particles && cp->n_facets == m->n_facets ? ", other positions"
+                                                                                          : "");
+    if (cp->n_aggregates != c->sc.n || cp->n_chem_state != lasr_chem_n_state(c->chem) ||
+        cp->n_hist != lasr_newton_n_hist(c->nt) || cp->n_cols != N_COLS || cp->n_rows < 1 ||
+        cp->n_field_steps < 1 || !(cp->dt_days > 0) || cp->k_out < 1)
+        return lasr_error(ctx, LASR_ERR_INPUT,
+                          "the checkpoint does not fit this scene (%lld aggregates × %d states, %d history "
+                          "values per facet, %d series columns; the scene has %lld × %d, %d, %d)",
+                          (long long)cp->n_aggregates, cp->n_chem_state, cp->n_hist, cp->n_cols, (long long)c->sc.n,
+                          lasr_chem_n_state(c->chem), lasr_newton_n_hist(c->nt), N_COLS);
+    for (int k = 0; k < N_COLS; k++)
+        if (strcmp(cp->col_names[k], cols_all[k]) != 0)
+            return lasr_error(ctx, LASR_ERR_INPUT, "the checkpoint's series column %d is %s, expected %s", k,
+                              cp->col_names[k], cols_all[k]);
+    return LASR_OK;
+}
+
+/* The state of a checkpoint (check_fit passed) into the run; series.csv is rewritten up
+ * to it. */
+static int restore(lasr_ctx *ctx, coupled *c, const lasr_checkpoint *cp, lasr_csv *csv, loop_state *ls)
+{
+    const lasr_mesh *m = c->mesh;
+    int64_t ndof = lasr_mech_ndof(c->me);
+    memcpy(c->q, cp->q, (size_t)ndof * sizeof(double));
+    memcpy(c->q_last, cp->q, (size_t)ndof * sizeof(double));
+    memcpy(c->eps0, cp->eps0, (size_t)m->n_facets * sizeof(double));
+    memcpy(c->eps0_last, cp->eps0, (size_t)m->n_facets * sizeof(double));
+    memcpy(c->eps_ref, cp->eps_ref, sizeof c->eps_ref);
+    if (cp->n_hist > 0)
+        lasr_newton_set_history(c->nt, cp->history);
+    lasr_newton_set_stats(c->nt, &cp->newton_stats);
+    int rc = lasr_chem_set_state(ctx, c->chem, cp->t_days, cp->chem_state, &cp->chem_stats);
+    if (rc)
+        return rc;
+    if ((rc = grow_rows(ctx, c, cp->n_rows)))
+        return rc;
+    memcpy(c->rows, cp->rows, (size_t)cp->n_rows * N_COLS * sizeof(double));
+    c->n_rows = cp->n_rows;
+    for (int r = 0; r < c->n_rows && rc == LASR_OK; r++)
+        rc = csv_row(ctx, c, csv, c->rows + (size_t)r * N_COLS);
+    c->steps = cp->steps;
+    c->substeps = cp->substeps;
+    ls->time = cp->t_days;
+    ls->dt = cp->dt_days;
+    ls->k_out = cp->k_out;
+    ls->n_out = cp->n_out;
+    return rc;
+}
+
+/* The loop from t = 0 (cp NULL) or from a checkpoint. */
+static int run_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir, const lasr_checkpoint *cp,
+                       lasr_summary *sum, lasr_timings *t, lasr_progress *p)
 {
     double wall0 = lasr_wtime();
     coupled c;
     memset(&c, 0, sizeof c);
     lasr_couple_output out;
     memset(&out, 0, sizeof out);
+    out.file = -1;
     lasr_csv *csv = NULL;
     int out_open = 0;
+    loop_state ls = {0.0, lasr_scn_num(s, "coupling.dt_initial_days"), 1, 0};
     int rc = lasr_scene_mesh(ctx, s, t, &c.mesh);
     double tc = lasr_wtime();
     if (rc == LASR_OK)
@@ -416,6 +565,9 @@ int lasr_run_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir, 
     double t_chem = lasr_wtime() - tc;
     if (rc == LASR_OK)
         rc = setup_mechanics(ctx, s, &c);
+    /* A restart checks the checkpoint against the regenerated scene before it writes. */
+    if (rc == LASR_OK && cp)
+        rc = check_fit(ctx, &c, cp);
     char path[4200];
     snprintf(path, sizeof path, "%s/series.csv", outdir);
     if (rc == LASR_OK)
@@ -423,39 +575,47 @@ int lasr_run_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir, 
                              : lasr_csv_open(ctx, path, N_COLS - 1, cols_elastic, &csv);
     double t_out = 0.0;
     if (rc == LASR_OK) {
-        rc = lasr_couple_output_open(ctx, &out, outdir, c.mesh, s);
+        rc = cp ? lasr_couple_output_resume(ctx, &out, outdir, c.mesh, cp->n_field_steps, cp->field_t)
+                : lasr_couple_output_open(ctx, &out, outdir, c.mesh, s);
         out_open = rc == LASR_OK;
         t_out += lasr_wtime() - tc - t_chem;
     }
-    /* The loaded state at t = 0: the reference of the expansion measurement.  An imposed
-     * eigenstrain (verification scenes) acts from the first step on, like the gel. */
-    if (rc == LASR_OK) {
-        double imposed = c.imposed;
-        c.imposed = 0.0;
-        update_eigenstrain(&c);
-        c.imposed = imposed;
-        rc = equilibrate(ctx, &c, (int)lasr_scn_int(s, "coupling.max_substeps"), 0.0, NULL);
-    }
-    if (rc == LASR_OK)
-        rc = lasr_mech_specimen_strain(ctx, c.mesh, c.q, c.eps_ref);
-    if (rc == LASR_OK)
-        rc = add_row(ctx, &c, csv, 0.0, lasr_wtime() - wall0);
-    if (rc == LASR_OK) {
-        const double *sg[3] = {lasr_newton_traction(c.nt, 0), lasr_newton_traction(c.nt, 1), lasr_newton_traction(c.nt, 2)};
-        rc = lasr_couple_output_step(ctx, &out, 0.0, c.q, c.alpha, c.water, c.eps0, sg[0], sg[1], sg[2],
-                                     c.law.inelastic ? c.w_mag : NULL);
+    if (cp) {
+        if (rc == LASR_OK)
+            rc = restore(ctx, &c, cp, csv, &ls);
+    } else {
+        /* The loaded state at t = 0: the reference of the expansion measurement.  An imposed
+         * eigenstrain (verification scenes) acts from the first step on, like the gel. */
+        if (rc == LASR_OK) {
+            double imposed = c.imposed;
+            c.imposed = 0.0;
+            update_eigenstrain(&c);
+            c.imposed = imposed;
+            rc = equilibrate(ctx, &c, (int)lasr_scn_int(s, "coupling.max_substeps"), 0.0, NULL);
+        }
+        if (rc == LASR_OK)
+            rc = lasr_mech_specimen_strain(ctx, c.mesh, c.q, c.eps_ref);
+        if (rc == LASR_OK)
+            rc = add_row(ctx, &c, csv, 0.0, lasr_wtime() - wall0);
+        if (rc == LASR_OK) {
+            const double *sg[3] = {lasr_newton_traction(c.nt, 0), lasr_newton_traction(c.nt, 1),
+                                   lasr_newton_traction(c.nt, 2)};
+            rc = lasr_couple_output_step(ctx, &out, 0.0, c.q, c.alpha, c.water, c.eps0, sg[0], sg[1], sg[2],
+                                         c.law.inelastic ? c.w_mag : NULL);
+        }
     }
     double t_end = lasr_scn_num(s, "time.end_days"), dt_out = lasr_scn_num(s, "time.output_interval_days");
     double tol = lasr_scn_num(s, "coupling.max_eigenstrain_increment");
-    double dt = lasr_scn_num(s, "coupling.dt_initial_days");
     double dt_min = lasr_scn_num(s, "coupling.dt_min_days"), dt_max = lasr_scn_num(s, "coupling.dt_max_days");
     int max_sub = (int)lasr_scn_int(s, "coupling.max_substeps");
     int field_every = (int)lasr_scn_int(s, "output.field_every"), fields = lasr_scn_bool(s, "output.fields");
-    int64_t k_out = 1, n_out = 0;
-    double time = 0.0;
-    while (rc == LASR_OK && time < t_end) {
-        double next_out = fmin((double)k_out * dt_out, t_end);
-        double t_next = fmin(time + dt, next_out);
+    int64_t ck_steps = lasr_scn_int(s, "checkpoint.every_steps");
+    double ck_wall = 60.0 * lasr_scn_num(s, "checkpoint.every_minutes"), ck_last = lasr_wtime();
+    double t_ck = 0.0, t_ck_end = 0.0; /* checkpoints: periodic ones, the final one */
+    int stopped = 0;
+    while (rc == LASR_OK && ls.time < t_end) {
+        double next_out = fmin((double)ls.k_out * dt_out, t_end);
+        double t_next = fmin(ls.time + ls.dt, next_out);
         /* A step within a hair of the output time would be pointlessly small: merge it. */
         if (next_out - t_next < 1e-9 * fmax(1.0, next_out))
             t_next = next_out;
@@ -470,38 +630,71 @@ int lasr_run_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir, 
         if (rc)
             break;
         c.steps++;
-        double taken = t_next - time;
-        time = t_next;
+        double taken = t_next - ls.time;
+        ls.time = t_next;
         double grow = dmax > 0.0 ? 0.9 * tol / dmax : 2.0;
         grow = fmin(2.0, fmax(0.5, grow));
         /* A step that needed sub-increments was too hard: the next one is shorter. */
         if (used > 1)
             grow = fmin(grow, 1.0 / used);
         /* A step cut short by an output time says nothing about the right size. */
-        if (taken >= 0.999 * dt || grow < 1.0)
-            dt = fmin(dt_max, fmax(dt_min, taken * grow));
-        if (time >= next_out) {
-            k_out++;
-            n_out++;
+        if (taken >= 0.999 * ls.dt || grow < 1.0)
+            ls.dt = fmin(dt_max, fmax(dt_min, taken * grow));
+        if (ls.time >= next_out) {
+            ls.k_out++;
+            ls.n_out++;
             double t1 = lasr_wtime();
-            rc = add_row(ctx, &c, csv, time, lasr_wtime() - wall0);
-            if (rc == LASR_OK && fields && (n_out % field_every == 0 || time >= t_end)) {
+            rc = add_row(ctx, &c, csv, ls.time, lasr_wtime() - wall0);
+            if (rc == LASR_OK && fields && (ls.n_out % field_every == 0 || ls.time >= t_end)) {
                 const double *sg[3] = {lasr_newton_traction(c.nt, 0), lasr_newton_traction(c.nt, 1),
                                        lasr_newton_traction(c.nt, 2)};
-                rc = lasr_couple_output_step(ctx, &out, time, c.q, c.alpha, c.water, c.eps0, sg[0], sg[1], sg[2],
-                                             c.law.inelastic ? c.w_mag : NULL);
+                rc = lasr_couple_output_step(ctx, &out, ls.time, c.q, c.alpha, c.water, c.eps0, sg[0], sg[1],
+                                             sg[2], c.law.inelastic ? c.w_mag : NULL);
             }
             t_out += lasr_wtime() - t1;
         }
-        lasr_progress_update(p, time, t_end, (long)c.steps);
+        lasr_progress_update(p, ls.time, t_end, (long)c.steps);
+        if (rc)
+            break;
+        /* A stop request on the last step changes nothing: the run is complete. */
+        int interrupted = lasr_interrupt_requested() != 0 && ls.time < t_end;
+        int sync = ck_steps > 0 && c.steps % ck_steps == 0;
+        if ((sync && ls.time < t_end) || interrupted) {
+            /* Both the run and its restart start afresh here (banner). */
+            if ((rc = lasr_chem_reinit(ctx, c.chem)))
+                break;
+            lasr_newton_forget(c.nt);
+        }
+        if (interrupted) {
+            stopped = 1;
+            rc = lasr_interrupt_stop(ctx, ls.time);
+            break;
+        }
+        if (sync && ls.time < t_end && lasr_wtime() - ck_last >= ck_wall) {
+            double t2 = lasr_wtime();
+            rc = lasr_couple_output_publish(ctx, &out, c.n_rows, N_COLS, cols_all, c.rows, c.law.inelastic);
+            if (rc == LASR_OK)
+                rc = write_checkpoint(ctx, &c, s, &ls, &out, outdir, 0);
+            ck_last = lasr_wtime();
+            t_ck += ck_last - t2;
+        }
     }
     /* Whatever happened after the files were opened, close them valid. */
     double t1 = lasr_wtime();
     if (out_open) {
         int crc = lasr_couple_output_close(ctx, &out, c.n_rows, N_COLS, cols_all, c.rows, c.law.inelastic);
-        if (rc == LASR_OK)
-            rc = crc;
+        if (rc == LASR_OK || stopped)
+            rc = crc ? crc : rc;
+        /* The final state, or the state at the stop, after result.h5 holds all its steps. */
+        if (crc == LASR_OK && (rc == LASR_OK || stopped)) {
+            double t2 = lasr_wtime();
+            int wrc = write_checkpoint(ctx, &c, s, &ls, &out, outdir, rc == LASR_OK);
+            if (wrc)
+                rc = wrc;
+            t_ck_end = lasr_wtime() - t2;
+        }
     }
+    lasr_couple_output_abort(&out);
     int crc = lasr_csv_close(ctx, &csv);
     if (rc == LASR_OK)
         rc = crc;
@@ -513,13 +706,28 @@ int lasr_run_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir, 
         if (rc == LASR_OK)
             rc = prc;
     }
-    t_out += lasr_wtime() - t1;
+    t_out += lasr_wtime() - t1 - t_ck_end;
+    t_ck += t_ck_end;
     if (c.chem)
         lasr_timings_add(t, "chemistry", t_chem);
     add_mech_timings(&c, t);
-    if (out_open)
+    if (out_open) {
         lasr_timings_add(t, "output", t_out);
+        lasr_timings_add(t, "checkpoint", t_ck);
+    }
     fill_summary(&c, sum);
     coupled_free(&c);
     return rc;
+}
+
+int lasr_run_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir, lasr_summary *sum,
+                     lasr_timings *t, lasr_progress *p)
+{
+    return run_coupled(ctx, s, outdir, NULL, sum, t, p);
+}
+
+int lasr_run_coupled_restart(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir,
+                             const lasr_checkpoint *cp, lasr_summary *sum, lasr_timings *t, lasr_progress *p)
+{
+    return run_coupled(ctx, s, outdir, cp, sum, t, p);
 }
