@@ -41,13 +41,17 @@ static int probe_write(const char *dir)
     char block[4096];
     memset(block, '\n', sizeof block);
     int err = 0;
-    ssize_t w;
-    while ((w = write(fd, block, sizeof block)) < 0 && errno == EINTR)
-        continue;
-    if (w < 0)
-        err = errno;
-    else if ((size_t)w < sizeof block)
-        err = ENOSPC;
+    size_t done = 0;
+    while (done < sizeof block) { /* after a short write, the next one gives the reason */
+        ssize_t w = write(fd, block + done, sizeof block - done);
+        if (w < 0 && errno == EINTR)
+            continue;
+        if (w <= 0) {
+            err = w < 0 ? errno : ENOSPC;
+            break;
+        }
+        done += (size_t)w;
+    }
     if (!err && fsync(fd) != 0 && errno != EINVAL)
         err = errno;
     if (close(fd) != 0 && !err)
