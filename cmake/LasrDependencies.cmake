@@ -4,6 +4,23 @@ find_package(PkgConfig REQUIRED)
 
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunmatrixsparse sunlinsolklu)
 
+# Threaded chemistry (solver.threads): OpenMP and SUNDIALS' OpenMP N_Vector.  Optional: a
+# build without them integrates serially and refuses solver.threads > 1.  Only
+# src/chem/cvode_chem.c uses OpenMP, so only it is compiled with the flag; the libraries
+# ride on the SUNDIALS::nvecserial target that lasr_lib already links.
+find_package(OpenMP COMPONENTS C QUIET)
+set(LASR_HAVE_NVECOPENMP OFF)
+if(OpenMP_C_FOUND AND TARGET SUNDIALS::nvecopenmp)
+  set(LASR_HAVE_NVECOPENMP ON)
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/chem/cvode_chem.c PROPERTIES
+    COMPILE_OPTIONS "${OpenMP_C_FLAGS}" COMPILE_DEFINITIONS LASR_HAVE_NVECOPENMP=1)
+  set_property(TARGET SUNDIALS::nvecserial APPEND PROPERTY
+    INTERFACE_LINK_LIBRARIES SUNDIALS::nvecopenmp ${OpenMP_C_LIBRARIES})
+else()
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/chem/cvode_chem.c PROPERTIES
+    COMPILE_OPTIONS "-Wno-unknown-pragmas")
+endif()
+
 # --- SuiteSparse: KLU and CHOLMOD ------------------------------------------------
 find_package(KLU CONFIG QUIET)      # SuiteSparse >= 7 provides config files
 find_package(CHOLMOD CONFIG QUIET)

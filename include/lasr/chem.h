@@ -6,7 +6,8 @@
  * right-hand side has a kink: the integrator stops exactly there (CVodeSetStopTime) and
  * restarts its BDF history.  The integrator holds one CVODE instance over all
  * aggregates (BDF + Newton, analytic block-diagonal Jacobian, constraints y ≥ 0, vector
- * absolute tolerance from the model) and stops exactly at every requested output time.
+ * absolute tolerance from the model) and returns the state at every requested output time,
+ * by an exact stop or (cfg.output_interp) by interpolation.
  * Chemistry knows nothing of mechanics: the coupling reads ΔD through lasr_chem_observe.
  */
 #ifndef LASR_CHEM_H
@@ -47,6 +48,11 @@ typedef struct lasr_chem_config {
     int norm_max;             /* 1: weighted max norm (every aggregate to its tolerance);
                                  0: CVODE's WRMS norm over all states */
     int64_t max_steps;        /* CVodeSetMaxNumSteps per output interval; <= 0: 100000 */
+    int output_interp;        /* 1: output times by interpolation (CVODE steps past them and
+                                 interpolates its Nordsieck history; breakpoints still stop
+                                 exactly); 0: CVODE stops exactly at every output time */
+    int threads;              /* threads of the vector, RHS and block kernels; <= 1: serial.
+                                 Results are bitwise the same for every thread count. */
 } lasr_chem_config;
 
 typedef struct lasr_chem_stats {
@@ -59,7 +65,9 @@ typedef struct lasr_chem lasr_chem;
 int lasr_chem_create(lasr_ctx *ctx, const lasr_chem_config *cfg, const lasr_env *env, int64_t n,
                      const double *D, lasr_chem **out);
 void lasr_chem_destroy(lasr_chem **c);
-/* Advance to t_out (days, > current time), stopping at breakpoints on the way.
+/* Advance to t_out (days, > current time), stopping at breakpoints on the way; on return
+ * the state is the solution at t_out (exact stop, or CVODE's interpolant when
+ * cfg.output_interp is set: CVODE's own step may then lie past t_out).
  * A CVODE failure returns LASR_ERR_NUMERIC with the flag name and the time; the state
  * then holds the last successful time. */
 int lasr_chem_advance(lasr_ctx *ctx, lasr_chem *c, double t_out);

@@ -27,6 +27,9 @@
 #include <cvode/cvode.h>
 #include <math.h>
 #include <nvector/nvector_serial.h>
+#ifdef LASR_HAVE_NVECOPENMP
+#include <nvector/nvector_openmp.h>
+#endif
 #include <stdlib.h>
 #include <string.h>
 #include <sundials/sundials_context.h>
@@ -35,11 +38,17 @@
 #include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 
+/* Below this many entries the threaded loops run serially (a parallel region costs a few
+ * microseconds). */
+#define PAR_MIN 4096
+/* A stop time in τ (days^½) that no run reaches (t = 1e100 days). */
+#define NO_STOP_TAU 1e50
+
 struct lasr_chem {
     lasr_chem_config cfg;
     const lasr_env *env;
     int64_t n;
-    int b;
+    int b, threads;
     double *D, *aux, *blk; /* blk: n b² Jacobian blocks (KLU path only) */
     double t, tau;          /* current time (days) and the integration variable √t */
     SUNContext sunctx;
@@ -54,13 +63,13 @@ struct lasr_chem {
 
 typedef struct {
     int64_t n;
-    int b;
+    int b, threads;
     double *data; /* n b² values, row-major per block */
 } block_mat;
 
 #define BM(A) ((block_mat *)(A)->content)
 
-static SUNMatrix block_mat_new(SUNContext sunctx, int64_t n, int b);
+static SUNMatrix block_mat_new(SUNContext sunctx, int64_t n, int b, int threads);
 
 static SUNMatrix_ID bm_getid(SUNMatrix A)
 {
@@ -79,7 +88,10 @@ static void bm_destroy(SUNMatrix A)
     SUNMatFreeEmpty(A);
 }
 
-static SUNMatrix bm_clone(SUNMatrix A) { return block_mat_new(A->sunctx, BM(A)->n, BM(A)->b); }
+static SUNMatrix bm_clone(SUNMatrix A)
+{
+    return block_mat_new(A->sunctx, BM(A)->n, BM(A)->b, BM(A)->threads);
+}
 
 static int bm_zero(SUNMatrix A)
 {
@@ -97,13 +109,13 @@ static int bm_copy(SUNMatrix A, SUNMatrix B)
 static int bm_scaleaddi(realtype c, SUNMatrix A)
 {
     int64_t n = BM(A)->n;
-    int b = BM(A)->b, bb = b * b;
+    int b = BM(A)->b, bb = b * b, nt = BM(A)->threads;
     double *d = BM(A)->data;
-    for (int64_t i = 0; i < n * bb; i++)
-        d[i] *= c;
+    (void)nt;
+#pragma omp parallel for num_threads(nt) schedule(static) if (nt > 1 && n > PAR_MIN)
     for (int64_t i = 0; i < n; i++)
-        for (int k = 0; k < b; k++)
-            d[i * bb + k * b + k] += 1.0;
+        for (int k = 0; k < bb; k++)
+            d[i * bb + k] = c * d[i * bb + k] + (k % (b + 1) == 0 ? 1.0 : 0.0);
     return 0;
 }
 
@@ -114,7 +126,7 @@ static int bm_space(SUNMatrix A, long *lrw, long *liw)
     return 0;
 }
 
-static SUNMatrix block_mat_new(SUNContext sunctx, int64_t n, int b)
+static SUNMatrix block_mat_new(SUNContext sunctx, int64_t n, int b, int threads)
 {
     SUNMatrix A = SUNMatNewEmpty(sunctx);
     if (!A)
@@ -127,6 +139,7 @@ static SUNMatrix block_mat_new(SUNContext sunctx, int64_t n, int b)
     A->content = c;
     c->n = n;
     c->b = b;
+    c->threads = threads;
     c->data = calloc((size_t)(n * b * b), sizeof(double));
     A->ops->getid = bm_getid;
     A->ops->clone = bm_clone;
@@ -159,27 +172,31 @@ static int bs_setup(SUNLinearSolver S, SUNMatrix A)
 {
     (void)S;
     int64_t n = BM(A)->n;
+    int nt = BM(A)->threads, bad = 0;
     double *d = BM(A)->data;
+    (void)nt;
     if (BM(A)->b == 1) {
+#pragma omp parallel for num_threads(nt) schedule(static) reduction(| : bad) if (nt > 1 && n > PAR_MIN)
         for (int64_t i = 0; i < n; i++) {
             if (!(fabs(d[i]) > 0.0) || !isfinite(d[i]))
-                return SUNLS_PACKAGE_FAIL_REC;
+                bad = 1;
             d[i] = 1.0 / d[i];
         }
-        return 0;
+        return bad ? SUNLS_PACKAGE_FAIL_REC : 0;
     }
+#pragma omp parallel for num_threads(nt) schedule(static) reduction(| : bad) if (nt > 1 && n > PAR_MIN)
     for (int64_t i = 0; i < n; i++) {
         double *a = d + 4 * i;
         double det = a[0] * a[3] - a[1] * a[2];
         if (!(fabs(det) > 0.0) || !isfinite(det))
-            return SUNLS_PACKAGE_FAIL_REC;
+            bad = 1;
         double inv = 1.0 / det, a0 = a[0];
         a[0] = a[3] * inv;
         a[1] = -a[1] * inv;
         a[2] = -a[2] * inv;
         a[3] = a0 * inv;
     }
-    return 0;
+    return bad ? SUNLS_PACKAGE_FAIL_REC : 0;
 }
 
 static int bs_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector bvec, realtype tol)
@@ -187,13 +204,17 @@ static int bs_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector bvec, r
     (void)S;
     (void)tol;
     int64_t n = BM(A)->n;
-    const double *d = BM(A)->data, *b = NV_DATA_S(bvec);
-    double *xv = NV_DATA_S(x);
+    int nt = BM(A)->threads;
+    const double *d = BM(A)->data, *b = N_VGetArrayPointer(bvec);
+    double *xv = N_VGetArrayPointer(x);
+    (void)nt;
     if (BM(A)->b == 1) {
+#pragma omp parallel for num_threads(nt) schedule(static) if (nt > 1 && n > PAR_MIN)
         for (int64_t i = 0; i < n; i++)
             xv[i] = d[i] * b[i];
         return 0;
     }
+#pragma omp parallel for num_threads(nt) schedule(static) if (nt > 1 && n > PAR_MIN)
     for (int64_t i = 0; i < n; i++) {
         const double *a = d + 4 * i;
         double b0 = b[2 * i], b1 = b[2 * i + 1];
@@ -229,34 +250,441 @@ static SUNLinearSolver block_solver_new(SUNContext sunctx)
     return S;
 }
 
+/* ---- vector operations ------------------------------------------------------------
+ *
+ * The N_Vector operations CVODE calls on our state vectors, in place of the vector
+ * type's own.  Why: Debian's SUNDIALS 6.4.1 library is built without optimisation (its
+ * N_VLinearSum spills every operand to the stack: ≈ 20 instructions per element), and
+ * these passes, not the model, were ≈ 80 % of the integration.  Each operation follows
+ * the definition of the SUNDIALS N_Vector API (user guide, "Description of the
+ * NVECTOR operations"); element-wise operations compute every entry with the same
+ * expression in the same order as the definition, so the result does not depend on how
+ * the range is split among threads.  The sums (WRMS norm, dot product) use a fixed
+ * slicing independent of the thread count (det_sum below).  The thread count comes from
+ * the vector: 1 for a serial vector, its own for SUNDIALS' OpenMP vector, whose clone,
+ * destroy and array access are kept. */
+
+#define LASR_PRAGMA(x) _Pragma(#x)
+#define PFOR(nt, n) LASR_PRAGMA(omp parallel for num_threads(nt) schedule(static) if ((nt) > 1 && (n) > PAR_MIN))
+#define MAX_FUSED 16 /* vectors per fused call handled in one pass (CVODE uses ≤ 6) */
+
+static int vec_threads(N_Vector x)
+{
+#ifdef LASR_HAVE_NVECOPENMP
+    if (N_VGetVectorID(x) == SUNDIALS_NVEC_OPENMP)
+        return NV_NUM_THREADS_OMP(x);
+#else
+    (void)x;
+#endif
+    return 1;
+}
+
+#define VD(v) N_VGetArrayPointer(v)
+
+static void op_linearsum(realtype a, N_Vector x, realtype b, N_Vector y, N_Vector z)
+{
+    const double *xd = VD(x), *yd = VD(y);
+    double *zd = VD(z);
+    sunindextype n = N_VGetLength(x);
+    int nt = vec_threads(x);
+    (void)nt;
+    PFOR(nt, n)
+    for (sunindextype i = 0; i < n; i++)
+        zd[i] = a * xd[i] + b * yd[i];
+}
+
+static void op_const(realtype c, N_Vector z)
+{
+    double *zd = VD(z);
+    sunindextype n = N_VGetLength(z);
+    int nt = vec_threads(z);
+    (void)nt;
+    PFOR(nt, n)
+    for (sunindextype i = 0; i < n; i++)
+        zd[i] = c;
+}
+
+static void op_prod(N_Vector x, N_Vector y, N_Vector z)
+{
+    const double *xd = VD(x), *yd = VD(y);
+    double *zd = VD(z);
+    sunindextype n = N_VGetLength(x);
+    int nt = vec_threads(x);
+    (void)nt;
+    PFOR(nt, n)
+    for (sunindextype i = 0; i < n; i++)
+        zd[i] = xd[i] * yd[i];
+}
+
+static void op_div(N_Vector x, N_Vector y, N_Vector z)
+{
+    const double *xd = VD(x), *yd = VD(y);
+    double *zd = VD(z);
+    sunindextype n = N_VGetLength(x);
+    int nt = vec_threads(x);
+    (void)nt;
+    PFOR(nt, n)
+    for (sunindextype i = 0; i < n; i++)
+        zd[i] = xd[i] / yd[i];
+}
+
+static void op_scale(realtype c, N_Vector x, N_Vector z)
+{
+    const double *xd = VD(x);
+    double *zd = VD(z);
+    sunindextype n = N_VGetLength(x);
+    int nt = vec_threads(x);
+    (void)nt;
+    PFOR(nt, n)
+    for (sunindextype i = 0; i < n; i++)
+        zd[i] = c * xd[i];
+}
+
+static void op_abs(N_Vector x, N_Vector z)
+{
+    const double *xd = VD(x);
+    double *zd = VD(z);
+    sunindextype n = N_VGetLength(x);
+    int nt = vec_threads(x);
+    (void)nt;
+    PFOR(nt, n)
+    for (sunindextype i = 0; i < n; i++)
+        zd[i] = fabs(xd[i]);
+}
+
+static void op_inv(N_Vector x, N_Vector z)
+{
+    const double *xd = VD(x);
+    double *zd = VD(z);
+    sunindextype n = N_VGetLength(x);
+    int nt = vec_threads(x);
+    (void)nt;
+    PFOR(nt, n)
+    for (sunindextype i = 0; i < n; i++)
+        zd[i] = 1.0 / xd[i];
+}
+
+static void op_addconst(N_Vector x, realtype b, N_Vector z)
+{
+    const double *xd = VD(x);
+    double *zd = VD(z);
+    sunindextype n = N_VGetLength(x);
+    int nt = vec_threads(x);
+    (void)nt;
+    PFOR(nt, n)
+    for (sunindextype i = 0; i < n; i++)
+        zd[i] = xd[i] + b;
+}
+
+/* z_i = 1 if |x_i| >= c, else 0 */
+static void op_compare(realtype c, N_Vector x, N_Vector z)
+{
+    const double *xd = VD(x);
+    double *zd = VD(z);
+    sunindextype n = N_VGetLength(x);
+    int nt = vec_threads(x);
+    (void)nt;
+    PFOR(nt, n)
+    for (sunindextype i = 0; i < n; i++)
+        zd[i] = fabs(xd[i]) >= c ? 1.0 : 0.0;
+}
+
+/* z = 1/x; false if some x_i = 0 */
+static booleantype op_invtest(N_Vector x, N_Vector z)
+{
+    const double *xd = VD(x);
+    double *zd = VD(z);
+    sunindextype n = N_VGetLength(x);
+    int nt = vec_threads(x), bad = 0;
+    (void)nt;
+    LASR_PRAGMA(omp parallel for num_threads(nt) schedule(static) reduction(| : bad) if (nt > 1 && n > PAR_MIN))
+    for (sunindextype i = 0; i < n; i++) {
+        if (xd[i] == 0.0)
+            bad = 1;
+        else
+            zd[i] = 1.0 / xd[i];
+    }
+    return bad ? SUNFALSE : SUNTRUE;
+}
+
+/* Constraint codes c_i: 2 x > 0, 1 x ≥ 0, −1 x ≤ 0, −2 x < 0, 0 none.  m_i = 1 where x_i
+ * violates its constraint, else 0; true if none is violated. */
+static booleantype op_constrmask(N_Vector c, N_Vector x, N_Vector m)
+{
+    const double *cd = VD(c), *xd = VD(x);
+    double *md = VD(m);
+    sunindextype n = N_VGetLength(x);
+    int nt = vec_threads(x), bad = 0;
+    (void)nt;
+    LASR_PRAGMA(omp parallel for num_threads(nt) schedule(static) reduction(| : bad) if (nt > 1 && n > PAR_MIN))
+    for (sunindextype i = 0; i < n; i++) {
+        double p = xd[i] * cd[i], ac = fabs(cd[i]);
+        int fail = (ac > 1.5 && p <= 0.0) || (ac > 0.5 && p < 0.0);
+        md[i] = fail ? 1.0 : 0.0;
+        bad |= fail;
+    }
+    return bad ? SUNFALSE : SUNTRUE;
+}
+
+/* min over denom_i ≠ 0 of num_i/denom_i (BIG_REAL if none) */
+static realtype op_minquotient(N_Vector num, N_Vector denom)
+{
+    const double *nd = VD(num), *dd = VD(denom);
+    sunindextype n = N_VGetLength(num);
+    int nt = vec_threads(num);
+    double q = BIG_REAL;
+    (void)nt;
+    LASR_PRAGMA(omp parallel for num_threads(nt) schedule(static) reduction(min : q) if (nt > 1 && n > PAR_MIN))
+    for (sunindextype i = 0; i < n; i++)
+        if (dd[i] != 0.0 && nd[i] / dd[i] < q)
+            q = nd[i] / dd[i];
+    return q;
+}
+
+static realtype op_min(N_Vector x)
+{
+    const double *xd = VD(x);
+    sunindextype n = N_VGetLength(x);
+    int nt = vec_threads(x);
+    double m = n > 0 ? xd[0] : BIG_REAL;
+    (void)nt;
+    LASR_PRAGMA(omp parallel for num_threads(nt) schedule(static) reduction(min : m) if (nt > 1 && n > PAR_MIN))
+    for (sunindextype i = 0; i < n; i++)
+        m = xd[i] < m ? xd[i] : m;
+    return m;
+}
+
+static realtype op_maxnorm(N_Vector x)
+{
+    const double *xd = VD(x);
+    sunindextype n = N_VGetLength(x);
+    int nt = vec_threads(x);
+    double m = 0.0;
+    (void)nt;
+    LASR_PRAGMA(omp parallel for num_threads(nt) schedule(static) reduction(max : m) if (nt > 1 && n > PAR_MIN))
+    for (sunindextype i = 0; i < n; i++)
+        m = fabs(xd[i]) > m ? fabs(xd[i]) : m;
+    return m;
+}
+
+/* Σ_i x_i w_i (w = NULL: Σ x_i², wsq = 1: Σ (x_i w_i)²) in an order that depends on
+ * neither the thread count nor the vector type: NORM_CHUNKS fixed slices, each summed
+ * with four interleaved accumulators (i mod 4), the slices then added in order.  The four
+ * accumulators also break the dependency chain of a single running sum (latency bound). */
+#define NORM_CHUNKS 64
+static double det_sum(const double *x, const double *w, sunindextype n, int wsq, int nt)
+{
+    double part[NORM_CHUNKS];
+    (void)nt;
+    LASR_PRAGMA(omp parallel for num_threads(nt) schedule(static) if (nt > 1 && n > PAR_MIN))
+    for (int k = 0; k < NORM_CHUNKS; k++) {
+        sunindextype i = (sunindextype)((int64_t)n * k / NORM_CHUNKS);
+        sunindextype e = (sunindextype)((int64_t)n * (k + 1) / NORM_CHUNKS);
+        double a[4] = {0.0, 0.0, 0.0, 0.0};
+        if (wsq) {
+            for (; i + 4 <= e; i += 4)
+                for (int j = 0; j < 4; j++) {
+                    double v = x[i + j] * w[i + j];
+                    a[j] += v * v;
+                }
+            for (; i < e; i++)
+                a[0] += (x[i] * w[i]) * (x[i] * w[i]);
+        } else {
+            for (; i + 4 <= e; i += 4)
+                for (int j = 0; j < 4; j++)
+                    a[j] += x[i + j] * w[i + j];
+            for (; i < e; i++)
+                a[0] += x[i] * w[i];
+        }
+        part[k] = (a[0] + a[1]) + (a[2] + a[3]);
+    }
+    double sum = 0.0;
+    for (int k = 0; k < NORM_CHUNKS; k++)
+        sum += part[k];
+    return sum;
+}
+
+static realtype op_wrmsnorm(N_Vector x, N_Vector w)
+{
+    sunindextype n = N_VGetLength(x);
+    return sqrt(det_sum(VD(x), VD(w), n, 1, vec_threads(x)) / (double)n);
+}
+
+static realtype op_dotprod(N_Vector x, N_Vector y)
+{
+    return det_sum(VD(x), VD(y), N_VGetLength(x), 0, vec_threads(x));
+}
+
 /* Weighted max norm max_i |x_i w_i|, installed in place of the WRMS norm when
  * cfg.norm_max is set.  The RMS over all states divides one aggregate's error by √(n b):
  * with 1e4 aggregates a single one may be 100 times off its tolerance and pass (measured:
  * a 12 mm aggregate at 90 °C overshot its equilibrium water by 1.4e-4 at rtol 1e-6).  The
  * aggregates are independent, so each one is held to its own tolerance. */
-static realtype wmax_norm(N_Vector x, N_Vector w)
+static realtype op_wmaxnorm(N_Vector x, N_Vector w)
 {
-    const double *xv = NV_DATA_S(x), *wv = NV_DATA_S(w);
+    const double *xv = VD(x), *wv = VD(w);
+    sunindextype n = N_VGetLength(x);
+    int nt = vec_threads(x);
     double m = 0.0;
-    for (sunindextype i = 0, n = NV_LENGTH_S(x); i < n; i++) {
+    (void)nt;
+    LASR_PRAGMA(omp parallel for num_threads(nt) schedule(static) reduction(max : m) if (nt > 1 && n > PAR_MIN))
+    for (sunindextype i = 0; i < n; i++) {
         double v = fabs(xv[i] * wv[i]);
         m = v > m ? v : m;
     }
     return m;
 }
 
+/* z = Σ_j c_j X_j, summed left to right per entry (z may be X_0) */
+static int op_linearcombination(int nv, realtype *c, N_Vector *X, N_Vector z)
+{
+    if (nv < 1 || nv > MAX_FUSED)
+        return -1;
+    const double *xd[MAX_FUSED];
+    for (int j = 0; j < nv; j++)
+        xd[j] = VD(X[j]);
+    double *zd = VD(z);
+    sunindextype n = N_VGetLength(z);
+    int nt = vec_threads(z);
+    (void)nt;
+    PFOR(nt, n)
+    for (sunindextype i = 0; i < n; i++) {
+        double v = c[0] * xd[0][i];
+        for (int j = 1; j < nv; j++)
+            v += c[j] * xd[j][i];
+        zd[i] = v;
+    }
+    return 0;
+}
+
+/* Z_j = a_j x + Y_j */
+static int op_scaleaddmulti(int nv, realtype *a, N_Vector x, N_Vector *Y, N_Vector *Z)
+{
+    if (nv < 1 || nv > MAX_FUSED)
+        return -1;
+    const double *yd[MAX_FUSED], *xd = VD(x);
+    double *zd[MAX_FUSED];
+    for (int j = 0; j < nv; j++) {
+        yd[j] = VD(Y[j]);
+        zd[j] = VD(Z[j]);
+    }
+    sunindextype n = N_VGetLength(x);
+    int nt = vec_threads(x);
+    (void)nt;
+    PFOR(nt, n)
+    for (sunindextype i = 0; i < n; i++) {
+        double xi = xd[i];
+        for (int j = 0; j < nv; j++)
+            zd[j][i] = a[j] * xi + yd[j][i];
+    }
+    return 0;
+}
+
+/* Z_j = c_j X_j */
+static int op_scalevectorarray(int nv, realtype *c, N_Vector *X, N_Vector *Z)
+{
+    for (int j = 0; j < nv; j++)
+        op_scale(c[j], X[j], Z[j]);
+    return 0;
+}
+
+/* Z_j = a X_j + b Y_j */
+static int op_linearsumvectorarray(int nv, realtype a, N_Vector *X, realtype b, N_Vector *Y,
+                                   N_Vector *Z)
+{
+    for (int j = 0; j < nv; j++)
+        op_linearsum(a, X[j], b, Y[j], Z[j]);
+    return 0;
+}
+
+static int op_constvectorarray(int nv, realtype c, N_Vector *Z)
+{
+    for (int j = 0; j < nv; j++)
+        op_const(c, Z[j]);
+    return 0;
+}
+
+/* Install our operations on v (before CVODE clones it).  Operations CVODE does not call
+ * with a direct linear solver and no sensitivities (masked norms, L1 and L2 norms, the
+ * vector-array forms of the norms and of the fused operations) are cleared where optional
+ * (the generic layer then loops over the single-vector operations above) and left to
+ * the vector type otherwise. */
+static void install_ops(N_Vector v, int norm_max)
+{
+    N_Vector_Ops o = v->ops;
+    o->nvlinearsum = op_linearsum;
+    o->nvconst = op_const;
+    o->nvprod = op_prod;
+    o->nvdiv = op_div;
+    o->nvscale = op_scale;
+    o->nvabs = op_abs;
+    o->nvinv = op_inv;
+    o->nvaddconst = op_addconst;
+    o->nvdotprod = op_dotprod;
+    o->nvmaxnorm = op_maxnorm;
+    o->nvwrmsnorm = norm_max ? op_wmaxnorm : op_wrmsnorm;
+    o->nvmin = op_min;
+    o->nvcompare = op_compare;
+    o->nvinvtest = op_invtest;
+    o->nvconstrmask = op_constrmask;
+    o->nvminquotient = op_minquotient;
+    o->nvlinearcombination = op_linearcombination;
+    o->nvscaleaddmulti = op_scaleaddmulti;
+    o->nvdotprodmulti = NULL;
+    o->nvlinearsumvectorarray = op_linearsumvectorarray;
+    o->nvscalevectorarray = op_scalevectorarray;
+    o->nvconstvectorarray = op_constvectorarray;
+    o->nvwrmsnormvectorarray = NULL;
+    o->nvwrmsnormmaskvectorarray = NULL;
+    o->nvscaleaddmultivectorarray = NULL;
+    o->nvlinearcombinationvectorarray = NULL;
+}
+
+/* Error weights w_i = 1/(rtol |y_i| + atol_i) in one pass (CVodeWFtolerances), the same
+ * arithmetic as CVODE's vector-tolerance weights, which take five passes (abs, scale, add,
+ * min, inverse).  A weight that is not positive and finite fails the step like CVODE's. */
+static int ewt_cb(N_Vector y, N_Vector ewt, void *user)
+{
+    const lasr_chem *c = user;
+    const double *yv = N_VGetArrayPointer(y), *av = N_VGetArrayPointer(c->atolv);
+    double *wv = N_VGetArrayPointer(ewt), rtol = c->cfg.rtol;
+    int64_t n = c->n * c->b;
+    int nt = c->threads, bad = 0;
+    (void)nt;
+#pragma omp parallel for num_threads(nt) schedule(static) reduction(| : bad) if (nt > 1 && n > PAR_MIN)
+    for (int64_t i = 0; i < n; i++) {
+        double d = rtol * fabs(yv[i]) + av[i];
+        if (!(d > 0.0))
+            bad = 1;
+        wv[i] = 1.0 / d;
+    }
+    return bad ? -1 : 0;
+}
+
 /* ---- CVODE callbacks ------------------------------------------------------------- */
 
-/* dy/dτ = 2τ f(τ², y) */
+/* dy/dτ = 2τ f(τ², y), by slices of KERNEL_CHUNK aggregates: the factor 2τ is applied
+ * while the slice is still in cache, and the slices are the unit of the threads (the
+ * model is per aggregate, so slicing does not change a single bit). */
+#define KERNEL_CHUNK 512
 static int rhs_cb(realtype tau, N_Vector y, N_Vector ydot, void *user)
 {
     lasr_chem *c = user;
     lasr_asr_env e;
     lasr_env_at(c->env, tau * tau, &e);
-    double *yd = NV_DATA_S(ydot);
-    c->cfg.ops->rhs(c->cfg.par, &e, c->n, c->aux, NV_DATA_S(y), yd);
-    for (int64_t i = 0, N = c->n * c->b; i < N; i++)
-        yd[i] *= 2.0 * tau;
+    const double *yv = N_VGetArrayPointer(y);
+    double *yd = N_VGetArrayPointer(ydot), f = 2.0 * tau;
+    int64_t nch = (c->n + KERNEL_CHUNK - 1) / KERNEL_CHUNK;
+    int b = c->b, na = c->cfg.ops->n_aux, nt = c->threads;
+    (void)nt;
+#pragma omp parallel for num_threads(nt) schedule(static) if (nt > 1 && nch > 1)
+    for (int64_t k = 0; k < nch; k++) {
+        int64_t i0 = k * KERNEL_CHUNK, m = c->n - i0 < KERNEL_CHUNK ? c->n - i0 : KERNEL_CHUNK;
+        double *ydk = yd + i0 * b;
+        c->cfg.ops->rhs(c->cfg.par, &e, m, c->aux + i0 * na, yv + i0 * b, ydk);
+        for (int64_t i = 0; i < m * b; i++)
+            ydk[i] *= f;
+    }
     return 0;
 }
 
@@ -267,10 +695,19 @@ static int jac_block_cb(realtype tau, N_Vector y, N_Vector fy, SUNMatrix J, void
     lasr_chem *c = user;
     lasr_asr_env e;
     lasr_env_at(c->env, tau * tau, &e);
-    double *d = BM(J)->data;
-    c->cfg.ops->jac(c->cfg.par, &e, c->n, c->aux, NV_DATA_S(y), d);
-    for (int64_t i = 0, N = c->n * c->b * c->b; i < N; i++)
-        d[i] *= 2.0 * tau;
+    const double *yv = N_VGetArrayPointer(y);
+    double *d = BM(J)->data, f = 2.0 * tau;
+    int64_t nch = (c->n + KERNEL_CHUNK - 1) / KERNEL_CHUNK;
+    int b = c->b, bb = b * b, na = c->cfg.ops->n_aux, nt = c->threads;
+    (void)nt;
+#pragma omp parallel for num_threads(nt) schedule(static) if (nt > 1 && nch > 1)
+    for (int64_t k = 0; k < nch; k++) {
+        int64_t i0 = k * KERNEL_CHUNK, m = c->n - i0 < KERNEL_CHUNK ? c->n - i0 : KERNEL_CHUNK;
+        double *dk = d + i0 * bb;
+        c->cfg.ops->jac(c->cfg.par, &e, m, c->aux + i0 * na, yv + i0 * b, dk);
+        for (int64_t i = 0; i < m * bb; i++)
+            dk[i] *= f;
+    }
     return 0;
 }
 
@@ -282,7 +719,7 @@ static int jac_klu_cb(realtype tau, N_Vector y, N_Vector fy, SUNMatrix J, void *
     lasr_asr_env e;
     lasr_env_at(c->env, tau * tau, &e);
     int b = c->b, bb = b * b;
-    c->cfg.ops->jac(c->cfg.par, &e, c->n, c->aux, NV_DATA_S(y), c->blk);
+    c->cfg.ops->jac(c->cfg.par, &e, c->n, c->aux, N_VGetArrayPointer(y), c->blk);
     /* CSC of the full blocks: column j = b i + col holds rows b i .. b i + b − 1. */
     sunindextype *ptr = SUNSparseMatrix_IndexPointers(J), *row = SUNSparseMatrix_IndexValues(J);
     double *val = SUNSparseMatrix_Data(J);
@@ -333,6 +770,15 @@ int lasr_chem_create(lasr_ctx *ctx, const lasr_chem_config *cfg, const lasr_env 
     c->env = env;
     c->n = n;
     c->b = cfg->ops->n_state(cfg->par);
+    c->threads = cfg->threads > 1 ? cfg->threads : 1;
+#ifndef LASR_HAVE_NVECOPENMP
+    if (c->threads > 1) {
+        free(c);
+        return lasr_error(ctx, LASR_ERR_INPUT,
+                          "chemistry: %d threads asked, but this build has no OpenMP (SUNDIALS "
+                          "nvecopenmp); use 1", cfg->threads);
+    }
+#endif
     int rc = LASR_OK, flag = 0;
     int64_t N = n * c->b;
     c->D = malloc((size_t)n * sizeof(double));
@@ -350,17 +796,23 @@ int lasr_chem_create(lasr_ctx *ctx, const lasr_chem_config *cfg, const lasr_env 
         rc = lasr_error(ctx, LASR_ERR_INTERNAL, "chemistry: SUNContext_Create failed");
         goto fail;
     }
-    c->y = N_VNew_Serial((sunindextype)N, c->sunctx);
-    c->atolv = N_VNew_Serial((sunindextype)N, c->sunctx);
-    c->constr = N_VNew_Serial((sunindextype)N, c->sunctx);
+#ifdef LASR_HAVE_NVECOPENMP
+    if (c->threads > 1)
+        c->y = N_VNew_OpenMP((sunindextype)N, c->threads, c->sunctx);
+    else
+#endif
+        c->y = N_VNew_Serial((sunindextype)N, c->sunctx);
+    if (c->y) {
+        install_ops(c->y, cfg->norm_max); /* inherited by every clone, CVODE's included */
+        c->atolv = N_VClone(c->y);
+        c->constr = N_VClone(c->y);
+    }
     if (!c->y || !c->atolv || !c->constr) {
         rc = lasr_error(ctx, LASR_ERR_NOMEM, "out of memory for %lld chemistry states", (long long)N);
         goto fail;
     }
-    if (cfg->norm_max)
-        c->y->ops->nvwrmsnorm = wmax_norm; /* cloned into every CVODE work vector */
-    cfg->ops->initial(cfg->par, n, c->aux, NV_DATA_S(c->y));
-    cfg->ops->abstol(cfg->par, cfg->atol, n, c->aux, NV_DATA_S(c->atolv));
+    cfg->ops->initial(cfg->par, n, c->aux, N_VGetArrayPointer(c->y));
+    cfg->ops->abstol(cfg->par, cfg->atol, n, c->aux, N_VGetArrayPointer(c->atolv));
     N_VConst(1.0, c->constr); /* every state >= 0 */
 
     c->cv = CVodeCreate(CV_BDF, c->sunctx);
@@ -373,7 +825,7 @@ int lasr_chem_create(lasr_ctx *ctx, const lasr_chem_config *cfg, const lasr_env 
         rc = cv_fail(ctx, "CVodeInit", flag, 0.0);
         goto fail;
     }
-    if ((flag = CVodeSVtolerances(c->cv, cfg->rtol, c->atolv)) < 0 ||
+    if ((flag = CVodeWFtolerances(c->cv, ewt_cb)) < 0 ||
         (flag = CVodeSetUserData(c->cv, c)) < 0 ||
         (flag = CVodeSetErrHandlerFn(c->cv, silent_err, NULL)) < 0 ||
         (flag = CVodeSetConstraints(c->cv, c->constr)) < 0 ||
@@ -396,7 +848,7 @@ int lasr_chem_create(lasr_ctx *ctx, const lasr_chem_config *cfg, const lasr_env 
             goto fail;
         }
     } else {
-        c->A = block_mat_new(c->sunctx, n, c->b);
+        c->A = block_mat_new(c->sunctx, n, c->b, c->threads);
         c->LS = c->A ? block_solver_new(c->sunctx) : NULL;
         if (!c->A || !c->LS) {
             rc = lasr_error(ctx, LASR_ERR_NOMEM, "chemistry: cannot create the block solver");
@@ -505,7 +957,7 @@ int lasr_chem_set_state(lasr_ctx *ctx, lasr_chem *c, double t_days, const double
             return lasr_error(ctx, LASR_ERR_INPUT,
                               "chemistry: restart state of aggregate %lld is not finite",
                               (long long)(i / c->b));
-    memcpy(NV_DATA_S(c->y), state, (size_t)(c->n * c->b) * sizeof(double));
+    memcpy(N_VGetArrayPointer(c->y), state, (size_t)(c->n * c->b) * sizeof(double));
     c->t = t_days;
     c->tau = sqrt(t_days);
     /* ReInit zeroes CVODE's counters: the saved totals become the base. */
@@ -523,6 +975,7 @@ int lasr_chem_advance(lasr_ctx *ctx, lasr_chem *c, double t_out)
     while (c->t < t_out) {
         double tb = lasr_env_next_break(c->env, c->t);
         double target = fmin(t_out, tb);
+        int at_break = target == tb;
         if (sqrt(target) - c->tau <= 1e-12 * fmax(1.0, sqrt(target))) {
             /* Closer than CVODE can step (CV_TOO_CLOSE): the state moves by O(1e-12 rate). */
             c->t = target;
@@ -530,7 +983,12 @@ int lasr_chem_advance(lasr_ctx *ctx, lasr_chem *c, double t_out)
             continue;
         }
         double tau_target = sqrt(target);
-        int flag = CVodeSetStopTime(c->cv, tau_target);
+        /* Interpolated outputs: CVODE steps freely up to the next breakpoint (or, with
+         * none left, a stop time it never reaches: SUNDIALS 6.4 cannot clear one). */
+        double tau_stop = tau_target;
+        if (c->cfg.output_interp && !at_break)
+            tau_stop = isfinite(tb) ? sqrt(tb) : NO_STOP_TAU;
+        int flag = CVodeSetStopTime(c->cv, tau_stop);
         if (flag < 0)
             return cv_fail(ctx, "CVodeSetStopTime", flag, c->t);
         if (c->cfg.max_step_days > 0.0 &&
@@ -546,13 +1004,14 @@ int lasr_chem_advance(lasr_ctx *ctx, lasr_chem *c, double t_out)
         }
         c->tau = tau_target;
         c->t = target;
+        const double *yv = N_VGetArrayPointer(c->y);
         for (int64_t i = 0; i < c->n * c->b; i++)
-            if (!isfinite(NV_DATA_S(c->y)[i]))
+            if (!isfinite(yv[i]))
                 return lasr_error(ctx, LASR_ERR_NUMERIC,
                                   "chemistry: non-finite state of aggregate %lld at t = %.6g d",
                                   (long long)(i / c->b), target);
         /* A kink of the environment: restart BDF from order 1 past it. */
-        if (target == tb && (rc = lasr_chem_reinit(ctx, c)) != LASR_OK)
+        if (at_break && (rc = lasr_chem_reinit(ctx, c)) != LASR_OK)
             return rc;
     }
     return LASR_OK;
@@ -561,11 +1020,12 @@ int lasr_chem_advance(lasr_ctx *ctx, lasr_chem *c, double t_out)
 double lasr_chem_time(const lasr_chem *c) { return c->t; }
 int64_t lasr_chem_n(const lasr_chem *c) { return c->n; }
 int lasr_chem_n_state(const lasr_chem *c) { return c->b; }
-const double *lasr_chem_state(const lasr_chem *c) { return NV_DATA_S(c->y); }
+const double *lasr_chem_state(const lasr_chem *c) { return N_VGetArrayPointer(c->y); }
 
 void lasr_chem_observe(const lasr_chem *c, double *alpha, double *M_kg, double *dD_mm)
 {
     lasr_asr_env e;
     lasr_env_at(c->env, c->t, &e);
-    c->cfg.ops->observe(c->cfg.par, &e, c->n, c->D, c->aux, NV_DATA_S(c->y), alpha, M_kg, dD_mm);
+    c->cfg.ops->observe(c->cfg.par, &e, c->n, c->D, c->aux, N_VGetArrayPointer(c->y), alpha, M_kg,
+                        dD_mm);
 }

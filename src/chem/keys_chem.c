@@ -24,8 +24,17 @@ const lasr_key_def lasr_keys_chem[] = {
      "error norm of the chemistry: wrms is CVODE's root mean square over all states (the "
      "series to the tolerance, single aggregates may drift ~sqrt(n) further); max holds every "
      "aggregate to the tolerances (2-4x the steps)"},
+    {"solver.cvode_output", LASR_T_ENUM, "interpolate", 0, 0, 0, "", "interpolate|stop",
+     "how the chemistry reaches output and coupling times: interpolate (CVODE steps past them "
+     "and interpolates its own polynomial, to the tolerance; breakpoints of table histories "
+     "still stop exactly) or stop (CVODE stops exactly at every one: more steps)"},
     {"solver.cvode_max_step_days", LASR_T_DOUBLE, NULL, 0, 1e6, LASR_KEY_MIN_EXCLUSIVE, "day",
-     NULL, "largest CVODE step (default: time.output_interval_days)"},
+     NULL, "largest CVODE step (default: none with cvode_output interpolate, "
+     "time.output_interval_days with stop; coupled runs cap it at coupling.dt_max_days)"},
+    {"solver.threads", LASR_T_INT, "1", 1, 256, 0, "", NULL,
+     "threads of the chemistry integration (vector operations, right-hand side, block "
+     "solver); results are bitwise the same for any count.  Default 1: sweeps already run "
+     "variants in parallel (-j), and on a busy machine extra threads wait for cores"},
     {NULL, 0, NULL, 0, 0, 0, NULL, NULL, NULL},
 };
 

@@ -68,6 +68,7 @@ int lasr_chem_scene_setup(lasr_ctx *ctx, const lasr_scenario *s, lasr_timings *t
     sc->t_end = lasr_scn_num(s, "time.end_days");
     sc->dt_out = lasr_scn_num(s, "time.output_interval_days");
     double rtol = lasr_scn_num(s, "solver.cvode_rtol");
+    int interp = strcmp(lasr_scn_str(s, "solver.cvode_output"), "interpolate") == 0;
     sc->cfg = (lasr_chem_config){
         .ops = &lasr_asr_alnaggar2013_ops,
         .par = &sc->par,
@@ -75,12 +76,14 @@ int lasr_chem_scene_setup(lasr_ctx *ctx, const lasr_scenario *s, lasr_timings *t
         .atol = rtol * lasr_scn_num(s, "solver.cvode_atol_ratio"),
         .max_step_days = lasr_scn_is_set(s, "solver.cvode_max_step_days")
                              ? lasr_scn_num(s, "solver.cvode_max_step_days")
-                             : sc->dt_out,
+                             : interp ? 0.0 : sc->dt_out,
         .jacobian = strcmp(lasr_scn_str(s, "solver.cvode_jacobian"), "klu") == 0
                         ? LASR_CHEM_JAC_KLU
                         : LASR_CHEM_JAC_BLOCK,
         .norm_max = strcmp(lasr_scn_str(s, "solver.cvode_norm"), "max") == 0,
         .max_steps = 100000,
+        .output_interp = interp,
+        .threads = (int)lasr_scn_int(s, "solver.threads"),
     };
 
     lasr_geom_config g;
