@@ -613,6 +613,19 @@ static int run_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
     double ck_wall = 60.0 * lasr_scn_num(s, "checkpoint.every_minutes"), ck_last = lasr_wtime();
     double t_ck = 0.0, t_ck_end = 0.0; /* checkpoints: periodic ones, the final one */
     int stopped = 0;
+    /* t = 0 is a synchronisation point too, with a checkpoint: a run killed at any time
+     * after its mesh and first equilibrium can be restarted. */
+    if (rc == LASR_OK && !cp && ck_steps > 0) {
+        double t2 = lasr_wtime();
+        rc = lasr_chem_reinit(ctx, c.chem);
+        lasr_newton_forget(c.nt);
+        if (rc == LASR_OK)
+            rc = lasr_couple_output_publish(ctx, &out, c.n_rows, N_COLS, cols_all, c.rows, c.law.inelastic);
+        if (rc == LASR_OK)
+            rc = write_checkpoint(ctx, &c, s, &ls, &out, outdir, 0);
+        ck_last = lasr_wtime();
+        t_ck += ck_last - t2;
+    }
     while (rc == LASR_OK && ls.time < t_end) {
         double next_out = fmin((double)ls.k_out * dt_out, t_end);
         double t_next = fmin(ls.time + ls.dt, next_out);
