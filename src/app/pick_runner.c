@@ -1,6 +1,7 @@
 /* pick_runner.c — which runner computes a scene: the physics keys (physics.mechanics,
  * physics.chemistry) and the loading decide; combinations that are not built are
- * refused with the key that selects them. */
+ * refused with the key that selects them.  Mechanics-only scenes go to lasr_run_mechanics:
+ * one elastic equilibrium, or with physics.mechanics: ldpm a displacement-controlled test. */
 #include "cli.h"
 #include "lasr/run.h"
 
@@ -10,13 +11,6 @@ runner_fn lasr_app_pick_runner(lasr_ctx *ctx, const lasr_scenario *s, int study)
 {
     const char *mech = lasr_scn_str(s, "physics.mechanics");
     int chem = lasr_scn_bool(s, "physics.chemistry");
-    if (strcmp(mech, "ldpm") == 0 && !chem) {
-        lasr_scn_key_error(ctx, s, "physics.mechanics",
-                           "mechanics-only scenes with the full LDPM facet law (displacement-"
-                           "controlled tension/compression tests) are not implemented yet; use "
-                           "elastic, or ldpm with physics.chemistry: true");
-        return NULL;
-    }
     if (strcmp(mech, "none") == 0) {
         if (!chem) {
             lasr_scn_key_error(ctx, s, "physics.chemistry",

@@ -18,8 +18,11 @@
  * elastic.E_MPa, elastic.nu for sliding platens or a free body (uniaxial stress), as
  * elastic.E_apparent_MPa / elastic.nu_apparent for fixed platens (end restraint).
  * Outputs: series.csv (one row, t_days = 0), result.h5 (/mesh, /steps/000000/{displacement,
- * rotation, traction (σ_N, σ_M, σ_L) [, eigenstrain]}, /provenance) and result.xdmf. */
+ * rotation, traction (σ_N, σ_M, σ_L) [, eigenstrain]}, /provenance) and result.xdmf.
+ * physics.mechanics: ldpm (the cracking law) is a displacement-controlled test scene instead:
+ * run_mech_test.c. */
 #include "facet_elastic.h"
+#include "run_mech_test.h"
 #include "lasr/csv.h"
 #include "lasr/h5.h"
 #include "lasr/mech.h"
@@ -44,7 +47,7 @@ typedef struct mech_scene {
 static int read_scene(lasr_ctx *ctx, const lasr_scenario *s, mech_scene *sc)
 {
     if (strcmp(lasr_scn_str(s, "physics.mechanics"), "elastic") != 0)
-        return lasr_scn_key_error(ctx, s, "physics.mechanics", "the mechanics runner needs elastic");
+        return lasr_scn_key_error(ctx, s, "physics.mechanics", "the elastic mechanics runner needs elastic");
     if (lasr_scn_bool(s, "physics.chemistry"))
         return lasr_scn_key_error(ctx, s, "physics.chemistry",
                                   "the mechanics-only runner needs physics.chemistry: false");
@@ -161,6 +164,8 @@ static int write_fields(lasr_ctx *ctx, const lasr_scenario *s, const char *outdi
 int lasr_run_mechanics(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir, lasr_summary *sum,
                        lasr_timings *t, lasr_progress *p)
 {
+    if (strcmp(lasr_scn_str(s, "physics.mechanics"), "ldpm") == 0)
+        return lasr_run_mech_test(ctx, s, outdir, sum, t, p);
     (void)p; /* one equilibrium: nothing to show progress of */
     mech_scene sc;
     int rc = read_scene(ctx, s, &sc);

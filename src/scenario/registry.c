@@ -11,6 +11,7 @@ extern const lasr_key_def lasr_keys_mech[];
 extern const lasr_key_def lasr_keys_asr_alnaggar2013[];
 extern const lasr_key_def lasr_keys_couple[];
 extern const lasr_key_def lasr_keys_facet_cusatis2011[];
+extern const lasr_key_def lasr_keys_mechtest[];
 int lasr_validate_chem(lasr_ctx *ctx, const lasr_scenario *s);
 int lasr_validate_geometry(lasr_ctx *ctx, const lasr_scenario *s);
 int lasr_validate_mech(lasr_ctx *ctx, const lasr_scenario *s);
@@ -24,6 +25,7 @@ static const lasr_key_table tables[] = {
     {"asr model alnaggar2013", lasr_keys_asr_alnaggar2013, lasr_validate_chem},
     {"chemo-mechanical coupling", lasr_keys_couple, NULL},
     {"facet law cusatis2011", lasr_keys_facet_cusatis2011, NULL},
+    {"mechanical test scenes", lasr_keys_mechtest, NULL},
     {NULL, NULL, NULL},
 };
 
