@@ -21,8 +21,14 @@
  * ranks are not used.
  * Exit code: 2 for a bad sweep file, base scenario or options (nothing written); 4 if
  * the results cannot be written; otherwise 0 when every variant is ok, else 3.
+ * SIGINT/SIGTERM (interrupt.h): no further variant starts, the running ones stop after
+ * their current step (-j N: each child is in its own process group, so a terminal's
+ * Ctrl-C reaches only this process, which forwards the signal once to every child),
+ * the results so far are collected, and the exit code is 128 + signal; `lasr sweep`
+ * again resumes (an interrupted variant is not ok, so it runs again).
  */
 #include "cli.h"
+#include "lasr/interrupt.h"
 #include "lasr/scenario.h"
 #include "lasr/sweep.h"
 
@@ -102,7 +108,7 @@ static int run_variant(const sweep_run *r, int i)
 
 static void run_serial(const sweep_run *r)
 {
-    for (int i = 0; i < r->sw->n_variants; i++)
+    for (int i = 0; i < r->sw->n_variants && !lasr_interrupt_requested(); i++)
         if (r->todo[i])
             run_variant(r, i);
 }
@@ -110,7 +116,7 @@ static void run_serial(const sweep_run *r)
 /* A child per variant, at most `jobs` alive. */
 static int run_forked(const sweep_run *r, int jobs)
 {
-    int n = r->sw->n_variants, next = 0, alive = 0;
+    int n = r->sw->n_variants, next = 0, alive = 0, forwarded = 0;
     pid_t *pids = calloc((size_t)jobs, sizeof *pids);
     int *which = calloc((size_t)jobs, sizeof *which);
     if (!pids || !which) {
@@ -118,7 +124,7 @@ static int run_forked(const sweep_run *r, int jobs)
         return -1;
     }
     for (;;) {
-        while (alive < jobs) {
+        while (alive < jobs && !lasr_interrupt_requested()) {
             while (next < n && !r->todo[next])
                 next++;
             if (next >= n)
@@ -133,8 +139,11 @@ static int run_forked(const sweep_run *r, int jobs)
                 }
                 break;
             }
-            if (pid == 0)
+            if (pid == 0) {
+                setpgid(0, 0);
                 _exit(run_variant(r, next));
+            }
+            setpgid(pid, pid); /* also here: the child may not have run yet */
             int slot = 0;
             while (pids[slot])
                 slot++;
@@ -145,7 +154,19 @@ static int run_forked(const sweep_run *r, int jobs)
         if (alive == 0)
             break;
         int st;
-        pid_t pid = wait(&st);
+        /* Polled, not a blocking wait(): SA_RESTART would resume wait() after a signal,
+         * and the stop request must reach the children while they run. */
+        pid_t pid = waitpid(-1, &st, WNOHANG);
+        if (pid == 0) {
+            if (lasr_interrupt_requested() && !forwarded) {
+                for (int s = 0; s < jobs; s++)
+                    if (pids[s])
+                        kill(pids[s], lasr_interrupt_requested());
+                forwarded = 1;
+            }
+            usleep(20000);
+            continue;
+        }
         if (pid < 0) {
             if (errno == EINTR)
                 continue;
@@ -431,6 +452,11 @@ int lasr_cmd_sweep(lasr_ctx *ctx, const lasr_cli *cli)
         lasr_sweep_totals tot;
         rc = lasr_sweep_collect(ctx, sw, dir, lasr_wtime() - t0, n_todo, sw->n_variants - n_todo, 1, &tot);
         code = report(ctx, cli, dir, t0, rc, &tot);
+        if (lasr_interrupt_requested() && (code == 0 || code == 3)) {
+            fprintf(stderr, "lasr: sweep interrupted by %s; run the same command again to resume\n",
+                    lasr_interrupt_requested() == SIGTERM ? "SIGTERM" : "SIGINT");
+            code = lasr_interrupt_exit_code();
+        }
     }
     finish_ranks(size, &code);
     free(r.todo);
