@@ -34,7 +34,9 @@ const lasr_key_def lasr_keys_chem[] = {
     {"solver.threads", LASR_T_INT, "1", 1, 256, 0, "", NULL,
      "threads of the chemistry integration (vector operations, right-hand side, block "
      "solver); results are bitwise the same for any count.  Default 1: sweeps already run "
-     "variants in parallel (-j), and on a busy machine extra threads wait for cores"},
+     "variants in parallel (-j), and on a busy machine extra threads wait for cores; with more "
+     "than 1 on a shared machine set OMP_WAIT_POLICY=passive in the environment (libgomp's "
+     "spinning default was 30x slower there)"},
     {NULL, 0, NULL, 0, 0, 0, NULL, NULL, NULL},
 };
 
