@@ -1,0 +1,98 @@
+"""test_checkpoint_ldpm.py — kill-and-restart of a coupled run with the cracking law (issue 8).
+
+Scene: tests/fault/data/checkpoint_small.yaml with physics.mechanics: ldpm (Cusatis 2011
+law, facet history), 120 days (cracking starts near day 105), no per-step fields, a
+checkpoint every second coupling step.
+
+1. The uninterrupted run finishes; its final checkpoint carries the facet history
+   (/mech/history, n_hist × n_facets, n_hist > 0) read back through h5py.
+2. The run is SIGKILLed once series.csv has its day-100 row (before cracking) and again,
+   after a restart, once it has its day-110 row (cracking under way); each kill leaves a
+   checkpoint later than the previous one, whose history differs from the final one (the
+   history moves while facets crack: a checkpoint that did not save it could not
+   continue).  After the last restart the series (every column but wall_s, including
+   cracked_facet_fraction) equals the uninterrupted run's character for character.
+"""
+import os
+import signal
+import subprocess
+import sys
+import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "common"))
+import h5py
+import numpy as np
+from lasrtest import LASR, SRC, TMP, Checks, fresh_tmp, run
+
+check = Checks()
+fresh_tmp()
+scene = os.path.join(SRC, "tests/fault/data/checkpoint_small.yaml")
+opts = ["--quiet", "--set", "physics.mechanics=ldpm", "--set", "time.end_days=120", "--set",
+        "output.fields=false", "--set", "checkpoint.every_steps=2"]
+
+
+def text_without_wall(folder):
+    with open(os.path.join(folder, "series.csv")) as f:
+        lines = f.read().splitlines()
+    w = lines[0].split(",").index("wall_s")
+    return [",".join(v for i, v in enumerate(l.split(",")) if i != w) for l in lines]
+
+
+def n_rows(folder):
+    try:
+        with open(os.path.join(folder, "series.csv")) as f:
+            return max(0, f.read().count("\n") - 1)
+    except OSError:
+        return 0
+
+
+def kill_at_rows(args, folder, rows):
+    """Start lasr with args, SIGKILL it once series.csv has `rows` rows; False if it ended first."""
+    p = subprocess.Popen([LASR] + args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    while p.poll() is None:
+        if n_rows(folder) >= rows:
+            p.send_signal(signal.SIGKILL)
+            p.wait()
+            return True
+        time.sleep(0.002)
+    return False
+
+
+def checkpoint(folder):
+    with h5py.File(os.path.join(folder, "checkpoint.h5"), "r") as f:
+        return float(f.attrs["t_days"]), f["mech/history"][...] if "history" in f["mech"] else None
+
+
+ref = os.path.join(TMP, "ref")
+rc, err = run(["run", scene, "-o", ref] + opts, check, "uninterrupted ldpm run")
+if rc != 0:
+    check.finish()
+ref_text = text_without_wall(ref)
+t_fin, h_fin = checkpoint(ref)
+with h5py.File(os.path.join(ref, "checkpoint.h5"), "r") as f:
+    nf = int(f.attrs["n_facets"])
+check(t_fin == 120.0 and h_fin is not None and h_fin.ndim == 2 and h_fin.shape[0] > 0 and h_fin.shape[1] == nf,
+      "final checkpoint with the facet history (%s)" % (None if h_fin is None else h_fin.shape,))
+
+work = os.path.join(TMP, "killed")
+t_prev = -1.0
+killed = kill_at_rows(["run", scene, "-o", work] + opts, work, 11)   # rows 0..100 written
+for target in (12, None):                                            # row 110, then to the end
+    check(killed, "killed at %s rows" % n_rows(work))
+    if not killed:
+        break
+    t_ck, h_ck = checkpoint(work)
+    check(t_ck > t_prev and t_ck < 120.0, "checkpoint at day %.4g after the previous (%.4g)" % (t_ck, t_prev))
+    check(h_ck is not None and not np.array_equal(h_ck, h_fin),
+          "the checkpoint's history (day %.4g) differs from the final one" % t_ck)
+    t_prev = t_ck
+    if target is None:
+        rc, err = run(["run", "--restart", work, "--quiet"], check, "last restart")
+        break
+    killed = kill_at_rows(["run", "--restart", work, "--quiet"], work, target)
+got = text_without_wall(work) if os.path.exists(os.path.join(work, "summary.json")) else []
+check(got == ref_text, "ldpm series after two kills = uninterrupted (%d vs %d rows%s)" % (
+    len(got) - 1, len(ref_text) - 1,
+    "" if got == ref_text else ", first difference: %s" % (next(((a, b) for a, b in zip(got, ref_text) if a != b),
+                                                                 None),)))
+check.finish()
