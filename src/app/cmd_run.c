@@ -58,12 +58,13 @@ static int restart(lasr_ctx *ctx, const lasr_cli *cli, char *dir, size_t dir_siz
     snprintf(dir, dir_size, "%s", cli->restart);
     char path[4200];
     snprintf(path, sizeof path, "%s/checkpoint.h5", dir);
+    if (access(path, F_OK) != 0)
+        return lasr_error(ctx, LASR_ERR_INPUT, "--restart %s: no checkpoint.h5 there (not a coupled run's "
+                          "folder, or the run was killed before its first checkpoint)", dir);
     lasr_checkpoint *cp = NULL;
     int rc = lasr_checkpoint_read(ctx, path, &cp);
     if (rc != LASR_OK)
-        return rc == LASR_ERR_IO && access(path, F_OK) != 0
-                   ? lasr_error(ctx, LASR_ERR_INPUT, "--restart %s: no checkpoint.h5 there", dir)
-                   : rc;
+        return rc;
     snprintf(path, sizeof path, "%s/summary.json", dir);
     if (cp->final && access(path, F_OK) == 0) {
         lasr_checkpoint_destroy(&cp);
