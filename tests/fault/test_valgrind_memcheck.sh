@@ -26,30 +26,38 @@ VG="valgrind -q --error-exitcode=97 --leak-check=full --show-leak-kinds=definite
 --errors-for-leak-kinds=definite,indirect --child-silent-after-fork=yes"
 # (add --track-origins=yes by hand to find where an uninitialised value came from)
 
-# memcheck NAME EXPECTED_RC lasr-args...
-memcheck() {
-    local name=$1 want=$2; shift 2
-    $VG "$LASR_BIN" "$@" > "$T/$name.out" 2> "$T/$name.log"
-    local rc=$?
+# The four runs go in parallel (each spends ~1.5 s of valgrind start-up on the shared
+# libraries alone); each one's exit code lands in $T/NAME.rc.
+# start NAME lasr-args...
+start() {
+    local name=$1; shift
+    ( $VG "$LASR_BIN" "$@" > "$T/$name.out" 2> "$T/$name.log"; echo $? > "$T/$name.rc" ) &
+}
+# verdict NAME EXPECTED_RC
+verdict() {
+    local name=$1 want=$2 rc
+    rc=$(cat "$T/$name.rc" 2>/dev/null || echo none)
     check "$name: exit code $want (got $rc; 97 = valgrind errors): $(grep -m5 '==[0-9]*==' "$T/$name.log")" \
-        test $rc -eq "$want"
+        test "$rc" = "$want"
     check "$name: no valgrind report lines" test "$(grep -c '^==[0-9]*== [A-Z]' "$T/$name.log")" -eq 0
 }
 
-memcheck coupled 0 run "$SRC/tests/regress/data/coupled_small.yaml" -o "$T/coupled" --quiet \
-    --set time.end_days=20
+touch "$T/a_file"
+printf 'physics:\n  mechanics: none\n  colour: red\n' > "$T/bad.yaml"
+start coupled run "$SRC/tests/regress/data/coupled_small.yaml" -o "$T/coupled" --quiet --set time.end_days=20
+start chem run "$SRC/scenarios/chem_ctp_38C.yaml" -o "$T/chem" --quiet --set time.end_days=14 \
+    --set output.plot=false
+start io_failure run "$SRC/scenarios/chem_ctp_38C.yaml" -o "$T/a_file/out" --quiet
+start bad_input check "$T/bad.yaml"
+wait
+
+verdict coupled 0
 check "coupled: summary status ok" grep -q '"status": "ok"' "$T/coupled/summary.json"
 check "coupled: result.h5 written" test -s "$T/coupled/result.h5"
 check "coupled: series.csv has the rows of t = 0 and 20" test "$(wc -l < "$T/coupled/series.csv")" -eq 3
-
-memcheck chem 0 run "$SRC/scenarios/chem_ctp_38C.yaml" -o "$T/chem" --quiet --set time.end_days=14 \
-    --set output.plot=false
+verdict chem 0
 check "chem: summary status ok" grep -q '"status": "ok"' "$T/chem/summary.json"
-
-touch "$T/a_file"
-memcheck io_failure 4 run "$SRC/scenarios/chem_ctp_38C.yaml" -o "$T/a_file/out" --quiet
-
-printf 'physics:\n  mechanics: none\n  colour: red\n' > "$T/bad.yaml"
-memcheck bad_input 2 check "$T/bad.yaml"
+verdict io_failure 4
+verdict bad_input 2
 
 finish
