@@ -3,6 +3,11 @@
  * (`lasr run --restart DIR`) or to start another computation from it (issue 6: a
  * mechanical test on the expanded specimen of a finished ASR run reads the final one).
  *
+ * What is not saved is rebuilt: the mesh is regenerated from the saved scenario (its seed
+ * is the only random state; the coupled loop draws no random numbers) and checked against
+ * mesh_hash; CVODE's and the Newton driver's internal histories are restarted at the
+ * checkpoint by the run itself as well (run_coupled.c), so they need no saving.
+ *
  * Written to "<path>.tmp", fsync'ed, then renamed over <path>: a kill or a failed write
  * at any moment leaves the previous checkpoint intact.  Layout (every dataset has a
  * "units" attribute; scalars are attributes of the root group): see src/io/checkpoint.c.

@@ -20,7 +20,7 @@ static const char usage[] =
     "usage:\n"
     "  lasr run      SCENARIO.yaml [-o DIR] [--set KEY=VALUE]... [--force] [--quiet]\n"
     "                              [--progress auto|always|never]\n"
-    "  lasr run      --restart DIR [--quiet]         continue a coupled run from DIR/checkpoint.h5\n"
+    "  lasr run      --restart DIR [--quiet]              continue a coupled run from DIR/checkpoint.h5\n"
     "  lasr check    SCENARIO.yaml [--set KEY=VALUE]...   validate only, writes nothing\n"
     "  lasr mesh     SCENARIO.yaml -o DIR [--set ...]     mesostructure only: mesh.h5, mesh.xdmf\n"
     "  lasr study    SCENARIO.yaml -o DIR [--set ...]     error against run time (chemistry scenes)\n"
