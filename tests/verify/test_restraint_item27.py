@@ -1,0 +1,50 @@
+"""test_restraint_item27.py — verification.md item 27 (Multon & Toutlemonde 2006) on a small
+coupled ASR cylinder with the LDPM cracking law (tests/verify/data/restraint_cylinder_ldpm.yaml,
+50 x 100 mm, d 8-12 mm, 38 degC, to day 160): free expansion against a sustained axial
+compression of 5 MPa.
+
+Under axial compression the cracks normal to the load stay closed and the gel opens cracks
+parallel to it, so at the end
+1. both runs crack (cracked_facet_fraction > 0) and expand (eps_vol > 0);
+2. the axial ASR expansion (measured from the loaded state at t = 0) is clearly lower than
+   the free one: at most 0.75 of it (Multon & Toutlemonde 2006 measured 0.1-0.3 of the free
+   axial expansion at 10-20 MPa; 0.75 is the "clearly lower" bound for half that stress);
+3. the lateral expansion is higher than the free one (factor > 1.1, "clearly": the
+   experiments show 1.2-2);
+4. the volumetric expansion stays within a factor 0.7-1.5 of the free one (the item's
+   "roughly the same").
+Why 5 MPa and not 10: the coupled scene under 10 MPa (and the 60 x 60 x 120 prism under
+5 MPa) loses equilibrium already at t = 0 (the pressure acts on the surface nodes, and the
+cracking law lets a loaded surface node slide in; open, BENCHMARKS.md).  Without cracking
+(the elastic law) the eigenstrain superposes and the restraint changes nothing, so this
+test needs the cracking law.
+"""
+import os
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "common"))
+from lasrtest import LASR, Checks, SRC, TMP, fresh_tmp, series, summary
+
+check = Checks()
+fresh_tmp()
+scene = os.path.join(SRC, "tests/verify/data/restraint_cylinder_ldpm.yaml")
+runs = {"free": [], "loaded": ["--set", "loading.axial_stress_MPa=5"]}
+procs = {k: subprocess.Popen([LASR, "run", scene, "-o", os.path.join(TMP, k), "--quiet"] + v,
+                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+         for k, v in runs.items()}
+ok = True
+for k, p in procs.items():
+    _, err = p.communicate()
+    ok &= check(p.returncode == 0, "%s run: exit code %d: %s" % (k, p.returncode, err.strip()))
+if ok:
+    f, l = series(os.path.join(TMP, "free")), series(os.path.join(TMP, "loaded"))
+    check(abs(f["t_days"][-1] - 160) < 1e-9 and abs(l["t_days"][-1] - 160) < 1e-9, "both reach day 160")
+    check(f["cracked_facet_fraction"][-1] > 0 and l["cracked_facet_fraction"][-1] > 0, "both crack")
+    check(f["eps_vol"][-1] > 0 and l["eps_vol"][-1] > 0, "both expand")
+    ax, lat, vol = (l[c][-1] / f[c][-1] for c in ("eps_axial", "eps_lateral", "eps_vol"))
+    print("loaded/free at day 160: axial %.3f, lateral %.3f, volumetric %.3f" % (ax, lat, vol))
+    check(ax <= 0.75, "axial expansion clearly lower under 5 MPa (ratio %.3f <= 0.75)" % ax)
+    check(lat > 1.1, "lateral expansion higher under 5 MPa (ratio %.3f > 1.1)" % lat)
+    check(0.7 <= vol <= 1.5, "volumetric expansion roughly the same (ratio %.3f)" % vol)
+check.finish()
