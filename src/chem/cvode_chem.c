@@ -9,9 +9,15 @@
  *          every Jacobian evaluation (SUNMatZero clears the pattern), factorised by
  *          SUNLinSol_KLU with AMD ordering.
  * Constraints y ≥ 0 (CVodeSetConstraints: s ≥ 0, M_i ≥ 0; s ≤ 1 is the model's cap),
- * a vector absolute tolerance from the model, CVodeSetMaxStep ≤ the output interval.
+ * a vector absolute tolerance from the model (error weights in one pass, CVodeWFtolerances),
+ * an optional CVodeSetMaxStep.
  * Table breakpoints of the environment: CVodeSetStopTime there and CVodeReInit, so that
- * BDF does not carry its history across a kink of the right-hand side.
+ * BDF does not carry its history across a kink of the right-hand side.  Output times:
+ * exact stops, or (cfg.output_interp) CVODE steps past them and returns its interpolant
+ * at t_out (CV_NORMAL), so that dense outputs or coupling steps cost no extra steps.
+ * Vector operations: our own (see "vector operations" below; the distribution's SUNDIALS
+ * is built without optimisation), optionally threaded with OpenMP (cfg.threads, SUNDIALS'
+ * OpenMP vector for the storage), bitwise identical for any thread count.
  * Independent variable τ = √t (days^½): every aggregate starts with an infinite
  * reaction rate (α ∝ √t, the parabolic law), so in t the imbibed water grows like t^{3/2}
  * with unbounded second derivative and BDF needs a geometric ladder of tiny steps from
@@ -19,7 +25,8 @@
  * analytic at the start (s = cτ², α a power series in τ): dy/dτ = 2τ f(τ², y), Jacobian
  * 2τ J.  Output and break times are exact in t (τ = √t is only the integration variable);
  * the maximum step in t is imposed as CVodeSetMaxStep(√(t_b + Δt_max) − √t_b) at the end
- * t_b of each stretch, which bounds every t-step of that stretch.  Every CVODE
+ * t_b of each stretch, which bounds every t-step of that stretch (with interpolated
+ * outputs the last step of a stretch may end past t_b, still within that bound in τ).  Every CVODE
  * return value is checked; failures name the flag (CVodeGetReturnFlagName) and the time.
  */
 #include "lasr/chem.h"
