@@ -583,6 +583,9 @@ static int run_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
     if (cp) {
         if (rc == LASR_OK)
             rc = restore(ctx, &c, cp, csv, &ls);
+        /* wall_s goes on from the checkpoint's last row (check_fit: n_rows >= 1) */
+        if (rc == LASR_OK)
+            wall0 = lasr_wtime() - cp->rows[(size_t)(cp->n_rows - 1) * N_COLS + C_WALL];
     } else {
         /* The loaded state at t = 0: the reference of the expansion measurement.  An imposed
          * eigenstrain (verification scenes) acts from the first step on, like the gel. */
