@@ -30,8 +30,11 @@
  * as implemented here): the gel swells the same whatever the confinement.
  *
  * Checkpoints (issue 8; checkpoint.h).  Every checkpoint.every_steps coupling steps is a
- * synchronisation point: CVODE restarts its BDF history there (lasr_chem_reinit) and the
- * Newton driver drops its kept factorization (lasr_newton_forget), so that the state
+ * synchronisation point: CVODE restarts its BDF history there (lasr_chem_reinit) and, for
+ * the cracking law, the Newton driver drops its kept factorization (lasr_newton_forget:
+ * it is of a tangent at an earlier state; the elastic law's kept factorization is of its
+ * constant stiffness, which a restarted run's first factorization reproduces bit for
+ * bit, so it is kept and the elastic run pays no extra factorization), so that the state
  * saved there (DOFs, eigenstrains, facet history, CVODE state and counters, step size,
  * output counters, series rows) determines everything after it.  A run restarted from a
  * checkpoint (lasr_run_coupled_restart: lasr_chem_set_state, lasr_newton_set_history)
@@ -621,7 +624,8 @@ static int run_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
     if (rc == LASR_OK && !cp && ck_steps > 0) {
         double t2 = lasr_wtime();
         rc = lasr_chem_reinit(ctx, c.chem);
-        lasr_newton_forget(c.nt);
+        if (c.law.inelastic)
+            lasr_newton_forget(c.nt);
         if (rc == LASR_OK)
             rc = lasr_couple_output_publish(ctx, &out, c.n_rows, N_COLS, cols_all, c.rows, c.law.inelastic);
         if (rc == LASR_OK)
@@ -679,7 +683,8 @@ static int run_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
             /* Both the run and its restart start afresh here (banner). */
             if ((rc = lasr_chem_reinit(ctx, c.chem)))
                 break;
-            lasr_newton_forget(c.nt);
+            if (c.law.inelastic)
+                lasr_newton_forget(c.nt);
         }
         if (interrupted) {
             stopped = 1;

@@ -629,11 +629,14 @@ void lasr_newton_set_history(lasr_newton *nt, const double *h)
     memcpy(nt->hist_new, h, nh);
 }
 
-/* A new analysis gives the linear solver a fresh backend (linsolve.c), so the next
- * factorization chooses its pivots as the first one of a new object does. */
+/* KLU's refactorization reuses the pivots of its first factorization: a new analysis
+ * gives it a fresh backend (linsolve.c), so the next factorization chooses its pivots as
+ * the first one of a new object does.  CHOLMOD does not pivot: its numeric factor of a
+ * matrix does not depend on earlier ones, and the (costly) analysis is kept. */
 void lasr_newton_forget(lasr_newton *nt)
 {
-    nt->analyzed = 0;
+    if (strcmp(lasr_linsolve_name(nt->ls), "cholmod") != 0)
+        nt->analyzed = 0;
     nt->factor_valid = 0;
     nt->prev_iters = 0;
     nt->n_pairs = nt->head = 0;
