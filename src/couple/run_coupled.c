@@ -65,6 +65,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 /* Columns of series.csv; cracked_facet_fraction only with the cracking law (ldpm). */
 enum { C_T, C_TC, C_RH, C_ALPHA, C_WATER, C_EAX, C_ELAT, C_EVOL, C_CRACK, C_WALL, N_COLS };
@@ -572,6 +573,10 @@ static int run_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
     if (rc == LASR_OK && cp)
         rc = check_fit(ctx, &c, cp);
     char path[4200];
+    /* A checkpoint left by an earlier run in this folder (--force) is not this run's. */
+    snprintf(path, sizeof path, "%s/checkpoint.h5", outdir);
+    if (rc == LASR_OK && !cp)
+        unlink(path);
     snprintf(path, sizeof path, "%s/series.csv", outdir);
     if (rc == LASR_OK)
         rc = c.law.inelastic ? lasr_csv_open(ctx, path, N_COLS, cols_all, &csv)
