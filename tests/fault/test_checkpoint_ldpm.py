@@ -1,8 +1,9 @@
 """test_checkpoint_ldpm.py — kill-and-restart of a coupled run with the cracking law (issue 8).
 
 Scene: tests/fault/data/checkpoint_small.yaml with physics.mechanics: ldpm (Cusatis 2011
-law, facet history), 120 days (cracking starts near day 105), no per-step fields, a
-checkpoint every second coupling step.
+law, facet history), d_min 10 mm (197 particles, for speed), 120 days (the first facets
+crack between days 100 and 110, 4 % by day 120), no per-step fields, a checkpoint every
+third coupling step.
 
 1. The uninterrupted run finishes; its final checkpoint carries the facet history
    (/mech/history, n_hist × n_facets, n_hist > 0) read back through h5py.
@@ -28,7 +29,7 @@ check = Checks()
 fresh_tmp()
 scene = os.path.join(SRC, "tests/fault/data/checkpoint_small.yaml")
 opts = ["--quiet", "--set", "physics.mechanics=ldpm", "--set", "time.end_days=120", "--set",
-        "output.fields=false", "--set", "checkpoint.every_steps=2"]
+        "output.fields=false", "--set", "checkpoint.every_steps=3", "--set", "mesostructure.d_min_mm=10"]
 
 
 def text_without_wall(folder):
