@@ -14,8 +14,8 @@ parallel to it, so at the end
 4. the volumetric expansion stays within a factor 0.7-1.5 of the free one (the item's
    "roughly the same").
 Why 5 MPa and not 10: the coupled scene under 10 MPa (and the 60 x 60 x 120 prism under
-5 MPa) loses equilibrium already at t = 0 (the pressure acts on the surface nodes, and the
-cracking law lets a loaded surface node slide in; open, BENCHMARKS.md).  Without cracking
+5 MPa) loses equilibrium already at t = 0 (the pressure acts as forces on the individual
+surface nodes, and a top corner node whose facets fail is pushed in; open, BENCHMARKS.md).  Without cracking
 (the elastic law) the eigenstrain superposes and the restraint changes nothing, so this
 test needs the cracking law.
 """
