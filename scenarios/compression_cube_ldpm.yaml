@@ -3,7 +3,9 @@
 # bottom one under displacement control, to the peak and until the load has fallen to 80 %
 # of it (or 1 % strain).  series.csv: the load-displacement curve; summary.json:
 # test.peak_load_N, test.strength_MPa (compressive strength), test.E_MPa (initial modulus,
-# uniaxial stress).  About 20 s.
+# uniaxial stress).  The small cube loses equilibrium at lateral splitting while the load
+# still rises: the test then ends at that limit point (test.end_reason: instability,
+# test.accept_instability).  About 6 s of CPU.
 physics:
   mechanics: ldpm
   chemistry: false

@@ -245,6 +245,7 @@ static const char *const cols[N_COLS] = {
 int lasr_run_mech_test(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir, lasr_summary *sum,
                        lasr_timings *t, lasr_progress *p)
 {
+    (void)p; /* the progress line counts days; a test's end is not known in advance */
     mt_cfg c;
     lasr_scene_law law;
     int rc = read_cfg(ctx, s, &c);
@@ -390,7 +391,6 @@ int lasr_run_mech_test(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
             peak = fabs(F);
             peak_strain = row[C_EAX];
         }
-        lasr_progress_update(p, fabs(delta / H), c.max_strain, (long)step);
         if (c.stop_fraction > 0 && fabs(F) < c.stop_fraction * peak) {
             reason = "softened";
             break;
