@@ -1,7 +1,7 @@
 # Unconfined compression of a small concrete cube with the LDPM cracking law (Cusatis 2011,
 # parameter set part2): sliding (frictionless) platens push the top face (z+) toward the
 # bottom one under displacement control, to the peak and until the load has fallen to 80 %
-# of it (or 1 % strain).  series.csv: the load-displacement curve; summary.json:
+# of it (or 0.5 % strain).  series.csv: the load-displacement curve; summary.json:
 # test.peak_load_N, test.strength_MPa (compressive strength), test.E_MPa (initial modulus,
 # uniaxial stress).  The small cube loses equilibrium at lateral splitting while the load
 # still rises: the test then ends at that limit point (test.end_reason: instability,
