@@ -7,10 +7,11 @@ sliding platens, Cusatis 2011 part2), against the tension scene's strength.
    peak; the load is compressive throughout and grows to its peak; facets crack (lateral
    splitting) before the end.
 2. Compressive strength >> tensile strength: 5 <= f_c/f_t <= 15.  Origin: for concrete the
-   direct tensile strength is about 1/7 to 1/12 of the compressive strength (Neville,
-   Properties of Concrete, ch. 6: f_t ~ 0.08-0.14 f_c), and frictionless platens lower the
-   measured f_c by up to about 30 % (van Mier 1984, Vonk 1992: low-friction platens give
-   0.7-0.8 of the rigid-platen strength): 0.7 x 7 ~ 5 to 12 x 1.25 = 15.
+   direct tensile strength is commonly quoted as roughly 1/7 to 1/12 of the compressive
+   strength (e.g. Neville, Properties of Concrete), and frictionless platens lower the
+   measured f_c against rigid frictional platens (van Mier's low-friction tests), taken here
+   as up to 30 %: 0.7 x 7 ~ 5 to 12 x 1.25 = 15.  A loose band: the small cube ends at a
+   limit point (the converged path's peak, see BENCHMARKS.md), measured 5.4.
    f_t is the strength of tests/verify/test_ldpm_tension.py's scene (same mix and law).
 3. The initial modulus (test.E_MPa after one step, elastic) equals the elastic law's
    uniaxial modulus on the same mesh and sliding platens within 1e-6 relative (same

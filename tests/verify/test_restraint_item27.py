@@ -7,10 +7,11 @@ Under axial compression the cracks normal to the load stay closed and the gel op
 parallel to it, so at the end
 1. both runs crack (cracked_facet_fraction > 0) and expand (eps_vol > 0);
 2. the axial ASR expansion (measured from the loaded state at t = 0) is clearly lower than
-   the free one: at most 0.75 of it (Multon & Toutlemonde 2006 measured 0.1-0.3 of the free
-   axial expansion at 10-20 MPa; 0.75 is the "clearly lower" bound for half that stress);
-3. the lateral expansion is higher than the free one (factor > 1.1, "clearly": the
-   experiments show 1.2-2);
+   the free one: at most 0.75 of it (Multon & Toutlemonde 2006 found the axial expansion
+   strongly reduced at 10-20 MPa; 0.75 is this test's "clearly lower" at half that stress,
+   a bound of the test, not a measured value);
+3. the lateral expansion is higher than the free one (factor > 1.1: above the scatter of
+   two runs on the same mesh, which differ only by the load);
 4. the volumetric expansion stays within a factor 0.7-1.5 of the free one (the item's
    "roughly the same").
 Why 5 MPa and not 10: the coupled scene under 10 MPa (and the 60 x 60 x 120 prism under
