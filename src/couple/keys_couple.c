@@ -19,6 +19,12 @@ const lasr_key_def lasr_keys_couple[] = {
      "passive lateral restraint by a steel ring around a cylinder (0 = none)"},
     {"loading.ring_E_MPa", LASR_T_DOUBLE, "200000", 1, 1e7, 0, "MPa", NULL,
      "Young's modulus of the restraining ring"},
+    {"loading.axial_platen", LASR_T_ENUM, "auto", 0, 0, 0, "", "auto|pressure|rigid",
+     "how loading.axial_stress_MPa reaches the top face: pressure = nodal forces by tributary "
+     "area; rigid = a frictionless rigid platen (one common u_z of the top face, found so that "
+     "its reaction equals the stress times the face area; a single surface node cannot be "
+     "pushed in when its facets crack); auto = rigid with the cracking law (ldpm), pressure "
+     "with the elastic law"},
     {"checkpoint.every_steps", LASR_T_INT, "20", 0, 1e9, 0, "-", NULL,
      "every this many coupling steps the run restarts CVODE's BDF history and the Newton "
      "factorization, so that a checkpoint written there restarts bit-identically (0 = no "

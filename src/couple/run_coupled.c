@@ -21,7 +21,12 @@
  * displacement of end and side faces) relative to the loaded state at t = 0, so the
  * instantaneous elastic strain of a sustained load is not counted as ASR expansion.
  * Loads: free (only the six rigid-body modes removed), a sustained axial compressive
- * stress (pressure on the top face, sliding support of the bottom face), and passive
+ * stress on a sliding support of the bottom face, applied to the top face either as a
+ * pressure (nodal forces by tributary area) or by a rigid frictionless platen
+ * (loading.axial_platen): every top node gets the same u_z = U, and U solves
+ * g(U) = R(U) + σA = 0, R the top face's reaction Σ f_int,z, by secant iterations of
+ * whole equilibria started from k = 0.6 E0 A / H (the lattice's macroscopic modulus is
+ * 0.6–0.65 E0, BENCHMARKS.md), |g| ≤ 1e-6 σA; and passive
  * lateral restraint of a cylinder by a steel ring (radial springs on the mantle, add_ring).
  * Facet law: elastic, or (physics.mechanics: ldpm) the Cusatis 2011 law with fracture,
  * pore collapse and friction; then series.csv has cracked_facet_fraction (facets whose
@@ -95,6 +100,10 @@ typedef struct coupled {
     double *dD, *alpha, *water;          /* [n_particles] (0 at boundary nodes) */
     double *buf;            /* [3 sc.n] chemistry observables */
     double imposed;         /* loading.imposed_eigenstrain */
+    int rigid_platen;       /* loading.axial_platen resolved to rigid */
+    double platen_F;        /* target reaction of the top face, −σA (N) */
+    double platen_k0;       /* first secant slope 0.6 E0 A / H (N/mm) */
+    int64_t platen_node;    /* a top-face particle: its u_z is the platen's U */
     double eps_ref[3];      /* specimen strain of the loaded state at t = 0 */
     double *rows;           /* [cap_rows × N_COLS] */
     int n_rows, cap_rows;
@@ -185,6 +194,66 @@ static int add_ring(lasr_ctx *ctx, lasr_bc *bc, const lasr_mesh *m, double t, do
     return LASR_OK;
 }
 
+/* The rigid top platen: the face's tributary area (the same as the pressure load's, from a
+ * scratch set of loads), the target reaction and the first secant slope; u_z = 0 until
+ * the first equilibrium moves it. */
+static int setup_rigid_platen(lasr_ctx *ctx, const lasr_scenario *s, coupled *c, double sigma)
+{
+    const lasr_mesh *m = c->mesh;
+    lasr_bc *scratch = NULL;
+    double area = 0.0;
+    int rc = lasr_bc_create(ctx, lasr_mech_ndof(c->me), &scratch);
+    if (rc == LASR_OK)
+        rc = lasr_bc_pressure(ctx, scratch, m, LASR_SURF_ZMAX, sigma, &area);
+    lasr_bc_destroy(&scratch);
+    if (rc)
+        return rc;
+    double H = m->specimen.shape == LASR_SHAPE_CYLINDER ? m->specimen.height : m->specimen.size[2];
+    c->platen_F = -sigma * area;
+    c->platen_k0 = 0.6 * lasr_scn_num(s, "material.E0_MPa") * area / H;
+    c->platen_node = -1;
+    for (int64_t p = 0; p < m->n_particles && c->platen_node < 0; p++)
+        if (m->surface[p] & LASR_SURF_ZMAX)
+            c->platen_node = p;
+    return lasr_bc_platen(ctx, c->bc, m, LASR_SURF_ZMAX, LASR_PLATEN_SLIDING, 0.0);
+}
+
+/* One equilibrium under the eigenstrains eps0 from the state in c->q.  With the rigid
+ * platen: secant iterations on the platen displacement U (banner), each a Newton solve from
+ * the same committed state; U starts from the state's own (q's top node), so that nothing
+ * but q carries it from step to step (and through a checkpoint). */
+static int solve_equilibrium(lasr_ctx *ctx, coupled *c, const double *eps0, lasr_newton_outcome *out)
+{
+    if (!c->rigid_platen)
+        return lasr_newton_solve(ctx, c->nt, c->bc, eps0, c->q, out);
+    const lasr_mesh *m = c->mesh;
+    const double tol = 1e-6 * fabs(c->platen_F);
+    double U = c->q[6 * c->platen_node + 2], k = c->platen_k0;
+    double U_prev = 0.0, g_prev = 0.0;
+    for (int it = 0; it < 30; it++) {
+        int rc = lasr_bc_platen(ctx, c->bc, m, LASR_SURF_ZMAX, LASR_PLATEN_SLIDING, U);
+        if (rc == LASR_OK)
+            rc = lasr_newton_solve(ctx, c->nt, c->bc, eps0, c->q, out);
+        if (rc != LASR_OK || *out != LASR_NEWTON_CONVERGED)
+            return rc;
+        double g = lasr_mech_face_sum(m, lasr_newton_internal_force(c->nt), LASR_SURF_ZMAX, 2) - c->platen_F;
+        if (fabs(g) <= tol)
+            return LASR_OK;
+        /* the reaction falls (grows in compression) with U: a slope of the wrong sign or
+         * no slope means the secant is useless here; keep the last good one */
+        if (it > 0 && U != U_prev) {
+            double ks = (g - g_prev) / (U - U_prev);
+            if (ks > 0.0 && isfinite(ks))
+                k = ks;
+        }
+        U_prev = U;
+        g_prev = g;
+        U -= g / k;
+    }
+    *out = LASR_NEWTON_NOT_CONVERGED;
+    return LASR_OK;
+}
+
 static int setup_mechanics(lasr_ctx *ctx, const lasr_scenario *s, coupled *c)
 {
     const lasr_mesh *m = c->mesh;
@@ -212,7 +281,13 @@ static int setup_mechanics(lasr_ctx *ctx, const lasr_scenario *s, coupled *c)
         double area;
         if ((rc = lasr_bc_platen(ctx, c->bc, m, LASR_SURF_ZMIN, LASR_PLATEN_SLIDING, 0.0)))
             return rc;
-        if ((rc = lasr_bc_pressure(ctx, c->bc, m, LASR_SURF_ZMAX, sigma, &area)))
+        const char *platen = lasr_scn_str(s, "loading.axial_platen");
+        c->rigid_platen = strcmp(platen, "rigid") == 0 ||
+                          (strcmp(platen, "auto") == 0 && c->law.inelastic);
+        if (!c->rigid_platen) {
+            if ((rc = lasr_bc_pressure(ctx, c->bc, m, LASR_SURF_ZMAX, sigma, &area)))
+                return rc;
+        } else if ((rc = setup_rigid_platen(ctx, s, c, sigma)))
             return rc;
     }
     double ring_t = lasr_scn_num(s, "loading.ring_thickness_mm");
@@ -278,7 +353,7 @@ static int equilibrate(lasr_ctx *ctx, coupled *c, int max_sub, double t, int *us
         for (int64_t f = 0; f < nf; f++)
             c->eps0_try[f] = (1.0 - w) * c->eps0_last[f] + w * c->eps0[f];
         lasr_newton_outcome out;
-        int rc = lasr_newton_solve(ctx, c->nt, c->bc, c->eps0_try, c->q, &out);
+        int rc = solve_equilibrium(ctx, c, c->eps0_try, &out);
         if (rc < 0)
             return rc;
         if (rc == 0 && out == LASR_NEWTON_CONVERGED) {
