@@ -14,7 +14,9 @@ Hard stops, whose outputs must still be valid (complete rows; summary.json absen
 complete; result.h5 absent or opening):
   - a second signal right after the first (SIGINT then SIGTERM: two signals of one
     kind sent back to back would merge into one pending signal): the default action,
-    the process dies by SIGTERM;
+    the process dies by a signal at once, by SIGTERM or SIGINT (a process signal goes to
+    any thread that does not block it, and the sanitizer runtime, OpenMP or OpenMPI may
+    have threads, so which of the two is handled first is not fixed);
   - SIGKILL at three moments of a coupled run.
 """
 import json
@@ -172,7 +174,8 @@ if p is not None:
     p.send_signal(signal.SIGINT)
     p.send_signal(signal.SIGTERM)
     rc, err = wait(p, "second signal")
-    check(rc == -signal.SIGTERM, "second signal: the process dies by SIGTERM (got %d): %s" % (rc, err.strip()))
+    check(rc in (-signal.SIGTERM, -signal.SIGINT),
+          "second signal: the process dies by SIGTERM or SIGINT (got %d): %s" % (rc, err.strip()))
     valid_after_kill(out, "second signal")
 
 # -- SIGKILL at several moments ---------------------------------------------------------
