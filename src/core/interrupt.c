@@ -1,6 +1,8 @@
 /* interrupt.c — SIGINT/SIGTERM: record the request, let the loops stop cleanly.
  *
- * The handler stores the signal number in one volatile sig_atomic_t.  This flag is
+ * The handler stores the signal number in one lock-free atomic int (C11 7.17: lock-free
+ * atomics may be used in signal handlers; a process signal may reach any thread, so two
+ * handlers can run at once, and the exchange lets exactly one of them be the first).  This flag is
  * the single piece of mutable process-wide state in lasr, and it cannot be avoided:
  * a signal handler receives no user pointer, so it cannot reach a lasr_ctx.  Only the
  * handler writes it (and the test helpers clear/raise); everything else reads it.
@@ -14,23 +16,24 @@
 #include "lasr/context.h"
 #include "lasr/status.h"
 
+#include <stdatomic.h>
+
 #include <signal.h>
 #include <string.h>
 
-static volatile sig_atomic_t interrupt_signal = 0;
+_Static_assert(ATOMIC_INT_LOCK_FREE == 2, "the stop flag must be a lock-free atomic");
+static atomic_int interrupt_signal = 0;
 
 static void on_signal(int sig)
 {
-    if (interrupt_signal) {
+    if (atomic_exchange(&interrupt_signal, sig) != 0) {
         struct sigaction dfl;
         memset(&dfl, 0, sizeof dfl);
         dfl.sa_handler = SIG_DFL;
         sigemptyset(&dfl.sa_mask);
         sigaction(sig, &dfl, NULL);
         raise(sig);
-        return;
     }
-    interrupt_signal = sig;
 }
 
 int lasr_interrupt_install(void)
@@ -51,29 +54,29 @@ int lasr_interrupt_install(void)
 
 int lasr_interrupt_requested(void)
 {
-    return (int)interrupt_signal;
+    return atomic_load(&interrupt_signal);
 }
 
 int lasr_interrupt_exit_code(void)
 {
-    int sig = (int)interrupt_signal;
+    int sig = atomic_load(&interrupt_signal);
     return 128 + (sig ? sig : SIGINT);
 }
 
 void lasr_interrupt_clear(void)
 {
-    interrupt_signal = 0;
+    atomic_store(&interrupt_signal, 0);
 }
 
 void lasr_interrupt_raise(int sig)
 {
     if (sig == SIGINT || sig == SIGTERM)
-        interrupt_signal = sig;
+        atomic_store(&interrupt_signal, sig);
 }
 
 int lasr_interrupt_stop(lasr_ctx *ctx, double t_days)
 {
-    int sig = (int)interrupt_signal;
+    int sig = atomic_load(&interrupt_signal);
     return lasr_error(ctx, LASR_INTERRUPTED,
                       "interrupted by %s at t = %g days; the outputs hold every completed step",
                       sig == SIGTERM ? "SIGTERM" : "SIGINT", t_days);
