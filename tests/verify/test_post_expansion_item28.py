@@ -1,4 +1,4 @@
-"""test_post_expansion_item28.py — [heavy] (about 20 CPU s, 1-2 min wall on a loaded machine)
+"""test_post_expansion_item28.py — (about 15 CPU s; ~20 s wall on 2 cores, ~3x under ASan)
 verification.md item 28: after ASR expansion the elastic
 modulus drops more, in relative terms, than the compressive strength.
 
