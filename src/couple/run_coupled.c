@@ -100,6 +100,7 @@ typedef struct coupled {
     double *dD, *alpha, *water;          /* [n_particles] (0 at boundary nodes) */
     double *buf;            /* [3 sc.n] chemistry observables */
     double imposed;         /* loading.imposed_eigenstrain */
+    double sigma;           /* loading.axial_stress_MPa */
     int rigid_platen;       /* loading.axial_platen resolved to rigid */
     double platen_F;        /* target reaction of the top face, −σA (N) */
     double platen_k0;       /* first secant slope 0.6 E0 A / H (N/mm) */
@@ -276,7 +277,7 @@ static int setup_mechanics(lasr_ctx *ctx, const lasr_scenario *s, coupled *c)
     rc = lasr_bc_create(ctx, ndof, &c->bc);
     if (rc)
         return rc;
-    double sigma = lasr_scn_num(s, "loading.axial_stress_MPa");
+    double sigma = c->sigma = lasr_scn_num(s, "loading.axial_stress_MPa");
     if (sigma > 0.0) {
         double area;
         if ((rc = lasr_bc_platen(ctx, c->bc, m, LASR_SURF_ZMIN, LASR_PLATEN_SLIDING, 0.0)))
@@ -345,6 +346,7 @@ static int equilibrate(lasr_ctx *ctx, coupled *c, int max_sub, double t, int *us
     /* q_last holds the last committed sub-state while the step is under way */
     memcpy(c->q, c->q_last, (size_t)ndof * sizeof(double));
     const double h_floor = 1.0 / max_sub;
+    char cause[LASR_MSG_MAX / 2] = "";
     while (w_done < 1.0) {
         double w = fmin(1.0, w_done + h);
         /* w within round-off of 1 is 1 */
@@ -354,8 +356,12 @@ static int equilibrate(lasr_ctx *ctx, coupled *c, int max_sub, double t, int *us
             c->eps0_try[f] = (1.0 - w) * c->eps0_last[f] + w * c->eps0[f];
         lasr_newton_outcome out;
         int rc = solve_equilibrium(ctx, c, c->eps0_try, &out);
-        if (rc < 0)
+        /* A singular or indefinite matrix (cracked facets, a lost platen) is a failed
+         * attempt like a stalled Newton: cut the increment; other errors end the run. */
+        if (rc < 0 && rc != LASR_ERR_NUMERIC)
             return rc;
+        if (rc == LASR_ERR_NUMERIC)
+            snprintf(cause, sizeof cause, "; last failure: %.900s", ctx->message);
         if (rc == 0 && out == LASR_NEWTON_CONVERGED) {
             lasr_newton_commit(c->nt);
             c->substeps++;
@@ -368,13 +374,22 @@ static int equilibrate(lasr_ctx *ctx, coupled *c, int max_sub, double t, int *us
         memcpy(c->q, c->q_last, (size_t)ndof * sizeof(double));
         if (h * 0.5 < h_floor * (1.0 - 1e-12)) {
             const lasr_newton_stats *ns = lasr_newton_get_stats(c->nt);
+            char load[160] = "";
+            if (t == 0.0 && c->sigma > 0.0)
+                snprintf(load, sizeof load, " under the sustained axial stress of %g MPa (more than "
+                         "this specimen carries?)", c->sigma);
+            if (cause[0] && ns->last_iterations == 0)
+                return lasr_error(ctx, LASR_ERR_NUMERIC,
+                                  "equilibrium not found at t = %.6g days%s: with the eigenstrain increment cut "
+                                  "to 1/%d (coupling.max_substeps), %.3g of it applied%s; the outputs end at the "
+                                  "last output time", t, load, max_sub, w_done, cause);
             return lasr_error(ctx, LASR_ERR_NUMERIC,
-                              "equilibrium not found at t = %.6g days: with the eigenstrain increment cut to "
+                              "equilibrium not found at t = %.6g days%s: with the eigenstrain increment cut to "
                               "1/%d (coupling.max_substeps), %.3g of it applied, Newton stopped after %d iterations "
                               "at residual %.3g N against the tolerance %.3g N (solver.newton_max_iter, "
-                              "solver.newton_rtol); the outputs end at the last output time",
-                              t, max_sub, w_done, ns->last_iterations, ns->last_residual,
-                              ns->last_reference * c->rtol);
+                              "solver.newton_rtol)%s; the outputs end at the last output time",
+                              t, load, max_sub, w_done, ns->last_iterations, ns->last_residual,
+                              ns->last_reference * c->rtol, cause);
         }
         h *= 0.5;
         h_min = fmin(h_min, h);
