@@ -43,6 +43,10 @@ typedef int (*runner_fn)(lasr_ctx *, const struct lasr_scenario *, const char *,
                          struct lasr_summary *, struct lasr_timings *, lasr_progress *);
 runner_fn lasr_app_pick_runner(lasr_ctx *ctx, const struct lasr_scenario *s, int study);
 
+/* One BLAS thread for CHOLMOD unless OPENBLAS_NUM_THREADS or OMP_NUM_THREADS is set
+ * (src/app/blas_threads.c). */
+void lasr_app_blas_threads(void);
+
 /* Print ctx->message once on stderr as "lasr: error: ..." and return the exit code of rc. */
 int lasr_cli_fail(lasr_ctx *ctx, int rc);
 

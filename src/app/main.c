@@ -119,6 +119,7 @@ static int parse_options(int argc, char **argv, lasr_cli *cli)
 int main(int argc, char **argv)
 {
     H5dont_atexit();
+    lasr_app_blas_threads();
     if (argc < 2)
         return usage_error("no command given%s", "");
     if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0 || strcmp(argv[1], "help") == 0) {
