@@ -136,6 +136,9 @@ double lasr_mech_face_sum(const lasr_mesh *m, const double *v, unsigned face, in
  * (prism: Δ mean u_x (XMAX − XMIN) / Δ mean x, same for y; cylinder: mean radial
  * displacement over radius of the LATERAL nodes); eps[2] volumetric = eps[0] + 2 eps[1]. */
 int lasr_mech_specimen_strain(lasr_ctx *ctx, const lasr_mesh *m, const double *q, double eps[3]);
+/* Nominal specimen height along z and end-face area (prism: edges; cylinder: H, πD²/4), mm, mm². */
+double lasr_mech_specimen_height(const lasr_mesh *m);
+double lasr_mech_end_face_area(const lasr_mesh *m);
 
 /* ---------------------------------------------------------------- Newton driver */
 

@@ -209,7 +209,7 @@ static int setup_rigid_platen(lasr_ctx *ctx, const lasr_scenario *s, coupled *c,
     lasr_bc_destroy(&scratch);
     if (rc)
         return rc;
-    double H = m->specimen.shape == LASR_SHAPE_CYLINDER ? m->specimen.height : m->specimen.size[2];
+    double H = lasr_mech_specimen_height(m);
     c->platen_F = -sigma * area;
     c->platen_k0 = 0.6 * lasr_scn_num(s, "material.E0_MPa") * area / H;
     c->platen_node = -1;

@@ -70,23 +70,11 @@ static int read_scene(lasr_ctx *ctx, const lasr_scenario *s, mech_scene *sc)
     return LASR_OK;
 }
 
-static double specimen_height(const lasr_mesh *m)
-{
-    return m->specimen.shape == LASR_SHAPE_CYLINDER ? m->specimen.height : m->specimen.size[2];
-}
-
-static double end_face_area(const lasr_mesh *m)
-{
-    if (m->specimen.shape == LASR_SHAPE_CYLINDER)
-        return M_PI * 0.25 * m->specimen.diameter * m->specimen.diameter;
-    return m->specimen.size[0] * m->specimen.size[1];
-}
-
 /* Supports and loads of the scene (see the banner). */
 static int build_bc(lasr_ctx *ctx, const mech_scene *sc, const lasr_mesh *m, lasr_bc *bc)
 {
     int rc;
-    const double H = specimen_height(m);
+    const double H = lasr_mech_specimen_height(m);
     if (sc->has_platens) {
         if ((rc = lasr_bc_platen(ctx, bc, m, LASR_SURF_ZMIN, sc->platen, 0.0)))
             return rc;
@@ -233,7 +221,7 @@ int lasr_run_mechanics(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
     double sig_ax = 0;
     int loaded = sc.sigma > 0 || sc.strain != 0;
     if (sc.has_platens && sc.strain != 0)
-        sig_ax = lasr_mech_face_sum(m, lasr_newton_internal_force(nt), LASR_SURF_ZMAX, 2) / end_face_area(m);
+        sig_ax = lasr_mech_face_sum(m, lasr_newton_internal_force(nt), LASR_SURF_ZMAX, 2) / lasr_mech_end_face_area(m);
     else if (sc.sigma > 0)
         sig_ax = -sc.sigma;
     lasr_summary_num(sum, "final.t_days", 0.0);

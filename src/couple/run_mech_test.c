@@ -92,18 +92,6 @@ static int read_cfg(lasr_ctx *ctx, const lasr_scenario *s, mt_cfg *c)
     return LASR_OK;
 }
 
-static double specimen_height(const lasr_mesh *m)
-{
-    return m->specimen.shape == LASR_SHAPE_CYLINDER ? m->specimen.height : m->specimen.size[2];
-}
-
-static double end_face_area(const lasr_mesh *m)
-{
-    if (m->specimen.shape == LASR_SHAPE_CYLINDER)
-        return M_PI * 0.25 * m->specimen.diameter * m->specimen.diameter;
-    return m->specimen.size[0] * m->specimen.size[1];
-}
-
 /* The folder of initial_state.from_run, relative to the scenario file unless absolute. */
 static void from_run_path(const lasr_scenario *s, char *out, size_t n)
 {
@@ -291,7 +279,7 @@ int lasr_run_mech_test(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
     }
     if ((rc = build_supports(ctx, &c, m, q0, bc, &top, &n_top)))
         goto done;
-    const double H = specimen_height(m), A = end_face_area(m);
+    const double H = lasr_mech_specimen_height(m), A = lasr_mech_end_face_area(m);
     const double sign = c.compression ? -1.0 : 1.0;
     const double h_nom = c.strain_step * H;
 

@@ -2,7 +2,8 @@
  * mean face displacements, platen reactions, and the axial / lateral / volumetric strains
  * of interface.md (eps_axial along z, eps_lateral the mean of x and y, eps_vol their sum in
  * small strain: eps_axial + 2 eps_lateral).  A strain is the difference of the mean normal
- * displacements of two opposite faces over the difference of their mean coordinates. */
+ * displacements of two opposite faces over the difference of their mean coordinates.
+ * Also the nominal specimen height and end-face area that stresses are referred to. */
 #include "lasr/mech.h"
 #include <math.h>
 
@@ -85,4 +86,16 @@ int lasr_mech_specimen_strain(lasr_ctx *ctx, const lasr_mesh *m, const double *q
     }
     eps[2] = eps[0] + 2 * eps[1];
     return LASR_OK;
+}
+
+double lasr_mech_specimen_height(const lasr_mesh *m)
+{
+    return m->specimen.shape == LASR_SHAPE_CYLINDER ? m->specimen.height : m->specimen.size[2];
+}
+
+double lasr_mech_end_face_area(const lasr_mesh *m)
+{
+    if (m->specimen.shape == LASR_SHAPE_CYLINDER)
+        return M_PI * 0.25 * m->specimen.diameter * m->specimen.diameter;
+    return m->specimen.size[0] * m->specimen.size[1];
 }
