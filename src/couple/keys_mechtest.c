@@ -29,6 +29,13 @@ const lasr_key_def lasr_keys_mechtest[] = {
      "an equilibrium lost at the smallest step once the incremental modulus of the last step has "
      "fallen below 0.75 test.E_MPa (a limit point, snap-back, that displacement control cannot follow) ends the test "
      "normally with test.end_reason instability; false: exit code 3"},
+    {"test.retry_refactor_every", LASR_T_INT, "0", 0, 100000, 0, "-", NULL,
+     "a failed equilibrium is solved again, before it counts, from the same start by a second Newton "
+     "driver that factorizes the facet-law secant every this many iterations (1 = every iteration; "
+     "the solver.newton_* driver's BFGS can stall where equilibria exist, e.g. the compression cube "
+     "near -8.4e-4); 0 = no retry"},
+    {"test.retry_max_iter", LASR_T_INT, "400", 1, 100000, 0, "-", NULL,
+     "iterations per equilibrium of the retry driver (test.retry_refactor_every)"},
     {"initial_state.from_run", LASR_T_STRING, NULL, 0, 0, 0, "", NULL,
      "folder of a finished coupled ASR run on the same mesostructure (same specimen and "
      "mesostructure keys): the test starts from its DIR/checkpoint.h5 (displacements, facet-law "

@@ -17,14 +17,23 @@
  * Stepping: δ_k = δ_{k−1} + h, h = test.strain_step · H nominally; an equilibrium that
  * fails (Newton not converged, law asking for a smaller step, singular matrix) is retried
  * from the last converged state with h/2, down to test.max_cuts halvings; after a success
- * h doubles back toward the nominal value.  Failing at the smallest step ends the test
+ * h doubles back toward the nominal value.  Retry (test.retry_refactor_every = k > 0): before
+ * a failed equilibrium counts, it is solved again from the same start point and committed
+ * state by a second driver that factorizes the law's secant every k iterations (with
+ * test.retry_max_iter iterations); the first driver's BFGS, refreshing its secant every 20
+ * iterations, stalls on the compression cube at ε ≈ −8.4e-4 (residual 8–40 N after 200
+ * iterations, where the tolerance is 1e-4 N) although equilibria exist there: with the
+ * retry the same path goes on to its peak (BENCHMARKS.md).  The cheap driver stays first
+ * because it converges on most steps at a fraction of the cost (one factorization per ~18
+ * iterations).  Failing at the smallest step ends the test
  * with LASR_ERR_NUMERIC (exit 3), the series so far stay valid — unless
  * test.accept_instability and the specimen is past its linear range (incremental modulus
  * Δσ/Δε of the last converged step below 0.75 test.E_MPa): then the equilibrium path has a limit point
  * (snap-back, e.g. lateral splitting of a small cube in compression) that displacement
  * control cannot follow, and the test ends normally with end_reason "instability"; the
  * peak is then the largest load of the converged path, within one smallest step of the
- * limit point.
+ * limit point.  (On the compression cube that end, at ε ≈ −8.4e-4 and 19.7 MPa, is a stall of
+ * the BFGS driver, not a limit point: test.retry_refactor_every passes it, see above.)
  * Measures per step: the platen load F = Σ_{z+ nodes} f_int,z − F_0 (the reaction of the
  * top platen, tension positive; F_0 that of the initial state at δ = 0), the nominal axial
  * stress F/A (A the end-face area of the nominal specimen), the axial strain δ/H, the
@@ -35,7 +44,8 @@
  * Summary: test.peak_load_N, test.strength_MPa (|F|_max/A), test.peak_strain, test.E_MPa
  * (secant σ/ε after test.modulus_steps steps: the initial modulus; an apparent one with
  * fixed platens), test.end_reason, test.steps, test.cuts, test.history_bytes (the facet
- * history, committed + trial), stats.* of the Newton driver.
+ * history, committed + trial), stats.* of the Newton driver, stats.retry_* of the retry
+ * driver (equilibria tried, converged, iterations).
  */
 #include "run_mech_test.h"
 
@@ -53,7 +63,7 @@
 typedef struct mt_cfg {
     int compression;
     double strain_step, max_strain, stop_fraction, crack_w;
-    int max_cuts, modulus_steps, accept_instability;
+    int max_cuts, modulus_steps, accept_instability, retry_every, retry_max_iter;
     lasr_platen_kind platen;
     lasr_linsolve_kind solver;
     lasr_newton_opts opts;
@@ -80,6 +90,8 @@ static int read_cfg(lasr_ctx *ctx, const lasr_scenario *s, mt_cfg *c)
     c->max_cuts = (int)lasr_scn_int(s, "test.max_cuts");
     c->modulus_steps = (int)lasr_scn_int(s, "test.modulus_steps");
     c->accept_instability = lasr_scn_bool(s, "test.accept_instability");
+    c->retry_every = (int)lasr_scn_int(s, "test.retry_refactor_every");
+    c->retry_max_iter = (int)lasr_scn_int(s, "test.retry_max_iter");
     c->crack_w = lasr_scn_num(s, "output.crack_opening_mm");
     if (c->strain_step > c->max_strain)
         return lasr_scn_key_error(ctx, s, "test.strain_step", "the step (%g) exceeds test.max_strain (%g)",
@@ -224,6 +236,41 @@ static void start_point(const lasr_mesh *m, const double *q_ok, const double *q_
         q[6 * p + 2] += (d - delta) * (m->x[3 * p + 2] - zmin) / H;
 }
 
+/* One equilibrium with the constraints of bc from the committed state of nt; q holds the
+ * start point and returns the solution.  *ok = 0 for a failed equilibrium (Newton not
+ * converged, the law asking for a smaller step, a singular matrix: the error is cleared);
+ * other errors are returned. */
+static int solve_once(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const double *eps0, double *q, int *ok)
+{
+    lasr_newton_outcome out = LASR_NEWTON_NOT_CONVERGED;
+    int rc = lasr_newton_solve(ctx, nt, bc, eps0, q, &out);
+    *ok = rc == LASR_OK && out == LASR_NEWTON_CONVERGED;
+    if (rc == LASR_ERR_NUMERIC || rc > 0 || (rc == LASR_OK && out != LASR_NEWTON_CONVERGED)) {
+        lasr_error_clear(ctx);
+        return LASR_OK;
+    }
+    return rc;
+}
+
+/* The main driver nt, then (nt2 != NULL) the retry driver from the same start q_start and
+ * nt's committed history; *used is the driver holding the solution. */
+static int solve_retry(lasr_ctx *ctx, lasr_newton *nt, lasr_newton *nt2, const lasr_bc *bc, const double *eps0,
+                       const double *q_start, int64_t nd, double *q, int *ok, lasr_newton **used, int64_t *n_retry,
+                       int64_t *n_retry_ok)
+{
+    *used = nt;
+    int rc = solve_once(ctx, nt, bc, eps0, q, ok);
+    if (rc || *ok || !nt2)
+        return rc;
+    lasr_newton_set_history(nt2, lasr_newton_history(nt));
+    memcpy(q, q_start, (size_t)nd * sizeof *q);
+    *used = nt2;
+    (*n_retry)++;
+    rc = solve_once(ctx, nt2, bc, eps0, q, ok);
+    *n_retry_ok += *ok;
+    return rc;
+}
+
 enum { C_STEP, C_DISP, C_EAX, C_ELAT, C_LOAD, C_SIG, C_CRACK, C_IT, C_WALL, N_COLS };
 static const char *const cols[N_COLS] = {
     "step", "displacement_mm", "axial_strain", "lateral_strain", "load_N", "axial_stress_MPa",
@@ -244,10 +291,11 @@ int lasr_run_mech_test(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
     const double t_start = lasr_wtime();
     lasr_mesh *m = NULL;
     lasr_mech *me = NULL;
-    lasr_newton *nt = NULL;
+    lasr_newton *nt = NULL, *nt2 = NULL; /* nt2: the retry driver (banner) */
     lasr_bc *bc = NULL;
     lasr_csv *csv = NULL;
-    double *q = NULL, *q0 = NULL, *q_ok = NULL, *q_prev = NULL, *eps0 = NULL, *w = NULL;
+    double *q = NULL, *q0 = NULL, *q_ok = NULL, *q_prev = NULL, *q_start = NULL, *eps0 = NULL, *w = NULL;
+    int64_t n_retry = 0, n_retry_ok = 0;
     int64_t *top = NULL, n_top = 0;
     if ((rc = lasr_scene_mesh(ctx, s, t, &m)))
         goto done;
@@ -262,12 +310,20 @@ int lasr_run_mech_test(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
     const int64_t nd = lasr_mech_ndof(me), nf = m->n_facets;
     if ((rc = lasr_newton_create(ctx, me, &law.law, c.solver, &c.opts, &nt)) || (rc = lasr_bc_create(ctx, nd, &bc)))
         goto done;
+    if (c.retry_every > 0) {
+        lasr_newton_opts o2 = c.opts;
+        o2.refactor_every = c.retry_every;
+        o2.max_iter = c.retry_max_iter;
+        if ((rc = lasr_newton_create(ctx, me, &law.law, c.solver, &o2, &nt2)))
+            goto done;
+    }
     q = calloc((size_t)nd, sizeof *q);
     q0 = calloc((size_t)nd, sizeof *q0);
     q_ok = calloc((size_t)nd, sizeof *q_ok);
     q_prev = calloc((size_t)nd, sizeof *q_prev);
+    q_start = calloc((size_t)nd, sizeof *q_start);
     w = malloc((size_t)(4 * nf) * sizeof *w);
-    if (!q || !q0 || !q_ok || !q_prev || !w) {
+    if (!q || !q0 || !q_ok || !q_prev || !q_start || !w) {
         rc = lasr_error(ctx, LASR_ERR_NOMEM, "out of memory for %lld DOFs", (long long)nd);
         goto done;
     }
@@ -322,20 +378,22 @@ int lasr_run_mech_test(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
         for (int64_t k = 0; k < n_top; k++)
             if ((rc = lasr_bc_fix(ctx, bc, top[k], q0[top[k]] + d_try)))
                 goto stats;
-        start_point(m, q_ok, q_prev, nd, delta, delta_prev, d_try, H, q);
-        rc = lasr_newton_solve(ctx, nt, bc, eps0, q, &out);
-        if (rc == LASR_ERR_NUMERIC || rc > 0 || (rc == LASR_OK && out != LASR_NEWTON_CONVERGED)) {
-            lasr_error_clear(ctx);
-            rc = LASR_OK;
+        start_point(m, q_ok, q_prev, nd, delta, delta_prev, d_try, H, q_start);
+        memcpy(q, q_start, (size_t)nd * sizeof *q);
+        int ok;
+        lasr_newton *used;
+        if ((rc = solve_retry(ctx, nt, nt2, bc, eps0, q_start, nd, q, &ok, &used, &n_retry, &n_retry_ok)))
+            goto stats;
+        if (!ok) {
             if (h <= h_nom * ldexp(1.0, -c.max_cuts) * (1 + 1e-12)) {
                 /* past the linear range: a limit point (snap-back) that displacement control
-                 * cannot follow; the peak is that of the converged path */
+                 * cannot follow, or a stall of the drivers; the peak is that of the converged path */
                 if (c.accept_instability && step > c.modulus_steps && isfinite(E) &&
                     fabs(k_last) < 0.75 * fabs(E)) {
                     reason = "instability";
                     break;
                 }
-                const lasr_newton_stats *ns = lasr_newton_get_stats(nt);
+                const lasr_newton_stats *ns = lasr_newton_get_stats(used);
                 rc = lasr_error(ctx, LASR_ERR_NUMERIC,
                                 "test: equilibrium not met at the platen displacement %.6g mm (strain %.4g) "
                                 "with the step cut %d times (residual %.3g N, tolerance %.3g N); the series "
@@ -349,16 +407,16 @@ int lasr_run_mech_test(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
             h *= 0.5;
             continue;
         }
-        if (rc)
-            goto stats;
-        lasr_newton_commit(nt);
+        lasr_newton_commit(used);
+        if (used != nt) /* the main driver goes on from the retry's state */
+            lasr_newton_set_history(nt, lasr_newton_history(nt2));
         memcpy(q_prev, q_ok, (size_t)nd * sizeof *q);
         memcpy(q_ok, q, (size_t)nd * sizeof *q);
         delta_prev = delta;
         delta = d_try;
         step++;
         h = fmin(2 * h, h_nom);
-        const double F = lasr_mech_face_sum(m, lasr_newton_internal_force(nt), LASR_SURF_ZMAX, 2) - F0;
+        const double F = lasr_mech_face_sum(m, lasr_newton_internal_force(used), LASR_SURF_ZMAX, 2) - F0;
         k_last = (F - row[C_LOAD]) / A / ((delta - delta_prev) / H);
         if ((rc = lasr_mech_specimen_strain(ctx, m, q, eps)))
             goto stats;
@@ -369,7 +427,7 @@ int lasr_run_mech_test(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
         row[C_LOAD] = F;
         row[C_SIG] = F / A;
         row[C_CRACK] = cracked_fraction(&law, m, lasr_newton_history(nt), c.crack_w, w);
-        row[C_IT] = lasr_newton_get_stats(nt)->last_iterations;
+        row[C_IT] = lasr_newton_get_stats(used)->last_iterations;
         row[C_WALL] = lasr_wtime() - t_start;
         if ((rc = lasr_csv_row(ctx, csv, row)))
             goto stats;
@@ -411,6 +469,18 @@ stats:;
     lasr_summary_int(sum, "stats.law_evaluations", ns->evaluations);
     lasr_summary_str(sum, "stats.linear_solver", lasr_newton_linear_solver(nt));
     lasr_summary_num(sum, "stats.max_residual", ns->max_residual);
+    if (nt2) {
+        const lasr_newton_stats *ns2 = lasr_newton_get_stats(nt2);
+        const lasr_linsolve_stats *ls2 = lasr_newton_linsolve_stats(nt2);
+        lasr_timings_add(t, "assembly", ns2->t_assembly);
+        lasr_timings_add(t, "factorization", ls2->t_analyze + ls2->t_factor);
+        lasr_timings_add(t, "solve", ns2->t_solve);
+        lasr_summary_int(sum, "stats.retry_equilibria", n_retry);
+        lasr_summary_int(sum, "stats.retry_converged", n_retry_ok);
+        lasr_summary_int(sum, "stats.retry_newton_iterations", ns2->iterations);
+        lasr_summary_int(sum, "stats.retry_factorizations", ns2->factorizations);
+        lasr_summary_num(sum, "stats.retry_max_residual", ns2->max_residual);
+    }
 done:
     if (csv) {
         int rc2 = lasr_csv_close(ctx, &csv);
@@ -421,11 +491,13 @@ done:
     free(q0);
     free(q_ok);
     free(q_prev);
+    free(q_start);
     free(eps0);
     free(w);
     free(top);
     lasr_bc_destroy(&bc);
     lasr_newton_destroy(&nt);
+    lasr_newton_destroy(&nt2);
     lasr_mech_destroy(&me);
     lasr_mesh_destroy(&m);
     return rc;
