@@ -47,14 +47,28 @@ static int execute(lasr_ctx *ctx, const lasr_cli *cli, const lasr_scenario *s, r
     return rc;
 }
 
-/* `lasr run --restart DIR`. */
+/* Keys a restart may override: the numerical method and the checkpoint cadence, which the
+ * saved state does not depend on (a retry of a run that stopped with exit 3 with other
+ * solver settings, or more frequent checkpoints). */
+static int restart_may_set(const char *kv)
+{
+    return strncmp(kv, "solver.", 7) == 0 || strncmp(kv, "checkpoint.", 11) == 0;
+}
+
+/* `lasr run --restart DIR [--set solver.KEY=VALUE]...`. */
 static int restart(lasr_ctx *ctx, const lasr_cli *cli, char *dir, size_t dir_size, double t0)
 {
-    if (cli->input || cli->n_set > 0 || cli->outdir)
+    if (cli->input || cli->outdir)
         return lasr_error(ctx, LASR_ERR_INPUT,
                           "--restart %s continues the run saved there with its own scenario: give no "
-                          "scenario file, --set or -o",
+                          "scenario file or -o",
                           cli->restart);
+    for (int i = 0; i < cli->n_set; i++)
+        if (!restart_may_set(cli->set[i]))
+            return lasr_error(ctx, LASR_ERR_INPUT,
+                              "--restart %s: --set %s: only solver.* and checkpoint.* keys may change on a "
+                              "restart (they change how the run is computed, not what it computes)",
+                              cli->restart, cli->set[i]);
     snprintf(dir, dir_size, "%s", cli->restart);
     char path[4200];
     snprintf(path, sizeof path, "%s/checkpoint.h5", dir);
@@ -72,7 +86,7 @@ static int restart(lasr_ctx *ctx, const lasr_cli *cli, char *dir, size_t dir_siz
                           "summary.json)", dir);
     }
     lasr_scenario *s = NULL;
-    rc = lasr_scenario_load_string(ctx, cp->scenario_yaml, cp->scenario_name, 0, NULL, &s);
+    rc = lasr_scenario_load_string(ctx, cp->scenario_yaml, cp->scenario_name, cli->n_set, cli->set, &s);
     runner_fn run = rc == LASR_OK ? lasr_app_pick_runner(ctx, s, 0) : NULL;
     if (rc == LASR_OK && run != lasr_run_coupled)
         rc = ctx->status ? ctx->status
