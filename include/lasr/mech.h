@@ -203,6 +203,12 @@ void lasr_newton_destroy(lasr_newton **nt);
  * outcome in *outcome. */
 int lasr_newton_solve(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const double *eps0_N,
                       double *q, lasr_newton_outcome *outcome);
+/* Viscous regularization of the following calls (newton.c banner): a Kelvin–Voigt facet
+ * stress c (E_N, E_T, E_T) times the mechanical strain since the reference state q_ref
+ * [ndof] with eigenstrains eps0_ref [n_facets] (NULL = 0), c = η/Δt ≥ 0 (0 = off, the
+ * static problem).  The reference strains are computed here (q_ref is not kept). */
+int lasr_newton_set_viscosity(lasr_ctx *ctx, lasr_newton *nt, double c, const double *q_ref,
+                              const double *eps0_ref);
 /* Accept the last solution: trial history becomes the committed history. */
 void lasr_newton_commit(lasr_newton *nt);
 /* Tractions of the last evaluation (comp 0 N, 1 M, 2 L) [n_facets], MPa. */

@@ -10,7 +10,9 @@
  *   3. quasi-static equilibrium from the last converged state (Newton over the facet law;
  *      a failure is retried by continuation: the eigenstrain increment is applied in
  *      sub-increments, halved after a failure and doubled after a success, the converged
- *      ones kept);
+ *      ones kept; with the cracking law a failure at the smallest sub-increment is retried
+ *      with a Kelvin–Voigt viscous facet stress η E ε̇_mech, η = solver.viscous_time_days,
+ *      see equilibrate());
  *   4. at output times: a series row and the fields.
  * Step size: Δt_{n+1} = Δt_n · clamp(0.9 tol/max_f |Δε_N⁰|, 1/2, 2), divided further by
  * the number of sub-increments the equilibrium needed, within [dt_min, dt_max], and
@@ -109,6 +111,11 @@ typedef struct coupled {
     double *rows;           /* [cap_rows × N_COLS] */
     int n_rows, cap_rows;
     int64_t steps, substeps;
+    double eta;                /* solver.viscous_time_days for the cracking law, else 0 */
+    double *eps0_ref;          /* [n_facets] eigenstrain of the last committed sub-state */
+    int64_t viscous_eq;        /* equilibria solved with the viscous stress */
+    double visc_max;           /* largest η_eff/Δt used */
+    int visc_sticky;           /* a step since the last synchronisation point needed the viscous stress */
 } coupled;
 
 static void coupled_free(coupled *c)
@@ -125,6 +132,7 @@ static void coupled_free(coupled *c)
     free(c->eps0);
     free(c->eps0_last);
     free(c->eps0_try);
+    free(c->eps0_ref);
     free(c->dD);
     free(c->alpha);
     free(c->water);
@@ -269,6 +277,7 @@ static int setup_mechanics(lasr_ctx *ctx, const lasr_scenario *s, coupled *c)
     lasr_newton_opts o;
     lasr_scene_newton_opts(s, &o);
     c->rtol = o.rtol;
+    c->eta = c->law.inelastic ? lasr_scn_num(s, "solver.viscous_time_days") : 0.0;
     int kind = lasr_linsolve_kind_parse(lasr_scn_str(s, "solver.linear"));
     rc = lasr_newton_create(ctx, c->me, &c->law.law, (lasr_linsolve_kind)kind, &o, &c->nt);
     if (rc)
@@ -302,10 +311,11 @@ static int setup_mechanics(lasr_ctx *ctx, const lasr_scenario *s, coupled *c)
     c->eps0 = calloc((size_t)nf, sizeof(double));
     c->eps0_last = calloc((size_t)nf, sizeof(double));
     c->eps0_try = calloc((size_t)nf, sizeof(double));
+    c->eps0_ref = calloc((size_t)nf, sizeof(double));
     c->dD = calloc((size_t)np, sizeof(double));
     c->alpha = calloc((size_t)np, sizeof(double));
     c->water = calloc((size_t)np, sizeof(double));
-    if (!c->q || !c->q_last || !c->eps0 || !c->eps0_last || !c->eps0_try || !c->dD || !c->alpha || !c->water)
+    if (!c->q || !c->q_last || !c->eps0 || !c->eps0_last || !c->eps0_try || !c->eps0_ref || !c->dD || !c->alpha || !c->water)
         return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory for %lld DOFs", (long long)ndof);
     c->imposed = lasr_scn_num(s, "loading.imposed_eigenstrain");
     return LASR_OK;
@@ -336,9 +346,24 @@ static double update_eigenstrain(coupled *c)
  * eigenstrain increment: eps0_try = eps0_last + w (eps0 − eps0_last), w from 0 to 1 in
  * sub-increments h.  A converged sub-increment is committed and kept (the facet history
  * moves with it) and the next h doubles (up to what is left); a failed one is retried from
- * the last committed sub-state with h halved.  Failure once h < 1/max_sub.  *used (may be
- * NULL) returns the number of sub-increments of the smallest size reached, 1/h_min. */
-static int equilibrate(lasr_ctx *ctx, coupled *c, int max_sub, double t, int *used)
+ * the last committed sub-state with h halved.  At h = 1/max_sub a failure is retried with
+ * the viscous stress of the Newton driver (cracking law, solver.viscous_time_days η > 0,
+ * dt > 0): c = 4^(k−1) η/(h dt) at level k = 1 … VISC_LEVELS, one level up per failed try;
+ * once a sub-increment needed it, the rest of the step keeps it, one level lower after
+ * each success.  Failure beyond that.  *used (may be NULL) returns the number of
+ * sub-increments of the smallest size reached, 1/h_min.
+ * Why viscosity: past about half of the facets cracked (the default scene from day 202)
+ * the static iterations stop converging at every sub-increment (measured: cut to 1/64 and
+ * with 200 BFGS iterations the residual stays 10³–10⁴ times the tolerance, carried mostly
+ * by particle moments; pseudo-time relaxation towards the static state crept at 7 % per
+ * step), as at a snap-through of a cluster of facets, while the same increment with the
+ * viscous stress converges.  The
+ * state then lags the static one by about η (minutes against the months of the gel), and
+ * the count of such equilibria and the largest η/Δt are reported (summary.json stats).
+ * Sticky: once a step needed it, later steps start with it, up to the next
+ * synchronisation point (c->visc_sticky, cleared there, so a restart repeats the run). */
+#define VISC_LEVELS 4
+static int equilibrate(lasr_ctx *ctx, coupled *c, int max_sub, double t, double dt, int *used)
 {
     const lasr_mesh *m = c->mesh;
     int64_t ndof = lasr_mech_ndof(c->me), nf = m->n_facets;
@@ -346,6 +371,8 @@ static int equilibrate(lasr_ctx *ctx, coupled *c, int max_sub, double t, int *us
     /* q_last holds the last committed sub-state while the step is under way */
     memcpy(c->q, c->q_last, (size_t)ndof * sizeof(double));
     const double h_floor = 1.0 / max_sub;
+    const int may_visc = c->eta > 0.0 && dt > 0.0;
+    int level = may_visc && c->visc_sticky ? 1 : 0; /* 0: static; k: viscous at 4^(k−1) η */
     char cause[LASR_MSG_MAX / 2] = "";
     while (w_done < 1.0) {
         double w = fmin(1.0, w_done + h);
@@ -354,8 +381,20 @@ static int equilibrate(lasr_ctx *ctx, coupled *c, int max_sub, double t, int *us
             w = 1.0;
         for (int64_t f = 0; f < nf; f++)
             c->eps0_try[f] = (1.0 - w) * c->eps0_last[f] + w * c->eps0[f];
+        int rc = LASR_OK;
+        if (may_visc) {
+            double cv = 0.0;
+            if (level > 0) {
+                cv = ldexp(c->eta / ((w - w_done) * dt), 2 * (level - 1));
+                for (int64_t f = 0; f < nf; f++)
+                    c->eps0_ref[f] = (1.0 - w_done) * c->eps0_last[f] + w_done * c->eps0[f];
+            }
+            rc = lasr_newton_set_viscosity(ctx, c->nt, cv, c->q_last, c->eps0_ref);
+            if (rc)
+                return rc;
+        }
         lasr_newton_outcome out;
-        int rc = solve_equilibrium(ctx, c, c->eps0_try, &out);
+        rc = solve_equilibrium(ctx, c, c->eps0_try, &out);
         /* A singular or indefinite matrix (cracked facets, a lost platen) is a failed
          * attempt like a stalled Newton: cut the increment; other errors end the run. */
         if (rc < 0 && rc != LASR_ERR_NUMERIC)
@@ -365,6 +404,12 @@ static int equilibrate(lasr_ctx *ctx, coupled *c, int max_sub, double t, int *us
         if (rc == 0 && out == LASR_NEWTON_CONVERGED) {
             lasr_newton_commit(c->nt);
             c->substeps++;
+            if (level > 0) {
+                c->viscous_eq++;
+                c->visc_sticky = 1;
+                c->visc_max = fmax(c->visc_max, ldexp(c->eta / ((w - w_done) * dt), 2 * (level - 1)));
+                level = level > 1 ? level - 1 : 1;
+            }
             memcpy(c->q_last, c->q, (size_t)ndof * sizeof(double));
             w_done = w;
             h = fmin(2.0 * h, 1.0);
@@ -372,28 +417,40 @@ static int equilibrate(lasr_ctx *ctx, coupled *c, int max_sub, double t, int *us
         }
         lasr_error_clear(ctx);
         memcpy(c->q, c->q_last, (size_t)ndof * sizeof(double));
-        if (h * 0.5 < h_floor * (1.0 - 1e-12)) {
+        const int at_floor = h * 0.5 < h_floor * (1.0 - 1e-12);
+        if (at_floor && may_visc && level < VISC_LEVELS) {
+            level++;
+            continue;
+        }
+        if (at_floor) {
+            if (may_visc)
+                lasr_newton_set_viscosity(ctx, c->nt, 0.0, NULL, NULL);
             const lasr_newton_stats *ns = lasr_newton_get_stats(c->nt);
-            char load[160] = "";
+            char load[160] = "", visc[200] = "";
             if (t == 0.0 && c->sigma > 0.0)
                 snprintf(load, sizeof load, " under the sustained axial stress of %g MPa (more than "
                          "this specimen carries?)", c->sigma);
+            if (may_visc)
+                snprintf(visc, sizeof visc, ", also with the viscous stress up to %d x solver.viscous_time_days "
+                         "= %g d", 1 << (2 * (VISC_LEVELS - 1)), c->eta);
             if (cause[0] && ns->last_iterations == 0)
                 return lasr_error(ctx, LASR_ERR_NUMERIC,
                                   "equilibrium not found at t = %.6g days%s: with the eigenstrain increment cut "
-                                  "to 1/%d (coupling.max_substeps), %.3g of it applied%s; the outputs end at the "
-                                  "last output time", t, load, max_sub, w_done, cause);
+                                  "to 1/%d (coupling.max_substeps)%s, %.3g of it applied%s; the outputs end at the "
+                                  "last output time", t, load, max_sub, visc, w_done, cause);
             return lasr_error(ctx, LASR_ERR_NUMERIC,
                               "equilibrium not found at t = %.6g days%s: with the eigenstrain increment cut to "
-                              "1/%d (coupling.max_substeps), %.3g of it applied, Newton stopped after %d iterations "
-                              "at residual %.3g N against the tolerance %.3g N (solver.newton_max_iter, "
+                              "1/%d (coupling.max_substeps)%s, %.3g of it applied, Newton stopped after %d "
+                              "iterations at residual %.3g N against the tolerance %.3g N (solver.newton_max_iter, "
                               "solver.newton_rtol)%s; the outputs end at the last output time",
-                              t, load, max_sub, w_done, ns->last_iterations, ns->last_residual,
+                              t, load, max_sub, visc, w_done, ns->last_iterations, ns->last_residual,
                               ns->last_reference * c->rtol, cause);
         }
         h *= 0.5;
         h_min = fmin(h_min, h);
     }
+    if (may_visc && level > 0 && lasr_newton_set_viscosity(ctx, c->nt, 0.0, NULL, NULL))
+        return ctx->status;
     if (used)
         *used = (int)lround(1.0 / h_min);
     memcpy(c->eps0_last, c->eps0, (size_t)nf * sizeof(double));
@@ -513,6 +570,10 @@ static void fill_summary(coupled *c, lasr_summary *sum)
         lasr_summary_int(sum, "stats.solves", ns->solves);
         lasr_summary_str(sum, "stats.linear_solver", lasr_newton_linear_solver(c->nt));
         lasr_summary_num(sum, "stats.max_residual", ns->max_residual);
+        if (c->eta > 0.0) {
+            lasr_summary_int(sum, "stats.viscous_equilibria", c->viscous_eq);
+            lasr_summary_num(sum, "stats.max_viscosity_eta_over_dt", c->visc_max);
+        }
     }
 }
 
@@ -692,7 +753,7 @@ static int run_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
             c.imposed = 0.0;
             update_eigenstrain(&c);
             c.imposed = imposed;
-            rc = equilibrate(ctx, &c, (int)lasr_scn_int(s, "coupling.max_substeps"), 0.0, NULL);
+            rc = equilibrate(ctx, &c, (int)lasr_scn_int(s, "coupling.max_substeps"), 0.0, 0.0, NULL);
         }
         if (rc == LASR_OK)
             rc = lasr_mech_specimen_strain(ctx, c.mesh, c.q, c.eps_ref);
@@ -741,7 +802,7 @@ static int run_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
             break;
         double dmax = update_eigenstrain(&c);
         int used = 1;
-        rc = equilibrate(ctx, &c, max_sub, t_next, &used);
+        rc = equilibrate(ctx, &c, max_sub, t_next, t_next - ls.time, &used);
         if (rc)
             break;
         c.steps++;
@@ -780,6 +841,7 @@ static int run_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
                 break;
             if (c.law.inelastic)
                 lasr_newton_forget(c.nt);
+            c.visc_sticky = 0;
         }
         if (interrupted) {
             stopped = 1;

@@ -41,6 +41,12 @@ const lasr_key_def lasr_keys_mech[] = {
      "Newton iterations (linear solves) per equilibrium"},
     {"solver.newton_rtol", LASR_T_DOUBLE, "1e-8", 1e-15, 1e-1, 0, "-", NULL,
      "Newton residual tolerance relative to the force scale (loads or reactions)"},
+    {"solver.viscous_time_days", LASR_T_DOUBLE, "1e-3", 0, 1, 0, "d", NULL,
+     "coupled runs with the cracking law: when an equilibrium fails at the smallest eigenstrain "
+     "sub-increment (coupling.max_substeps), it is solved with a Kelvin-Voigt viscous facet stress "
+     "eta E (mechanical strain rate), eta this time (raised 4x per failed try, at most 64x): "
+     "a snap-through of cracking facets then follows a rate-dependent path instead of ending "
+     "the run (0 = off: exit 3); counted in summary.json stats.viscous_equilibria"},
     {"solver.linear", LASR_T_ENUM, "auto", 0, 0, 0, "", "klu|cholmod|auto",
      "sparse direct solver of the mechanics"},
     {NULL, 0, NULL, 0, 0, 0, NULL, NULL, NULL},

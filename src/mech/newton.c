@@ -36,6 +36,15 @@
  * tet, minus the tet's mean eigenstrain (lasr_mech_facet_volumetric_strain), for its pore
  * collapse; its dependence on ε_V is left out of the facet tangent (3×3 in the facet's own
  * strains), which only the compressive hardening branch would feel.
+ * Viscous regularization (lasr_newton_set_viscosity; Needleman 1988, Comput. Methods Appl.
+ * Mech. Eng. 67:69, rate dependence restores a well-posed problem in softening): every
+ * facet carries, besides the law's traction, a Kelvin–Voigt stress
+ *   σ_v = c (E_N, E_T, E_T) ∘ [(ε − ε⁰) − (ε − ε⁰)_ref],  c = η/Δt,
+ * η a viscous time and Δt the duration of the increment from the reference state; it adds
+ * c K_0 (the elastic stiffness) to every matrix and vanishes for a stress-free expansion
+ * (ε − ε⁰ unchanged) and for rigid motions.  K_t + c K_0 stays positive definite where the
+ * facets soften less steeply than c E, so an equilibrium that snaps through (no stable
+ * static state nearby) has a unique, nearby viscous solution.
  * The linear-solver layer checks status and rcond; a failed factorization or a non-finite
  * residual is LASR_ERR_NUMERIC, never a NaN in the results.
  */
@@ -63,6 +72,8 @@ struct lasr_newton {
     double *alpha_ls;          /* [bfgs_memory] two-loop coefficients */
     int analyzed, factor_valid;
     int prev_iters;            /* iterations of the previous call (refactor_every rule) */
+    double visc_c;             /* viscosity c = η/Δt, 0 = off */
+    double *visc_ref;          /* [3 nf] mechanical strains (ε_N − ε⁰_N, ε_M, ε_L) of the reference */
     const lasr_bc *bc_seen;
     int64_t bc_version;
     lasr_newton_stats st;
@@ -197,6 +208,7 @@ void lasr_newton_destroy(lasr_newton **np)
     free(nt->Y);
     free(nt->rho);
     free(nt->alpha_ls);
+    free(nt->visc_ref);
     free(nt);
     *np = NULL;
 }
@@ -248,6 +260,22 @@ static void add_spring_stiffness(const lasr_bc *bc, lasr_csc *K)
     }
 }
 
+/* σ_v = c E ∘ (mechanical strain − that of the reference) onto the law's tractions. */
+static void add_viscous_stress(lasr_newton *nt, const double *eps0_N)
+{
+    double EN, ET;
+    nt->law.ops->elastic_moduli(nt->law.params, &EN, &ET);
+    const int64_t nf = nt->nf;
+    const double cN = nt->visc_c * EN, cT = nt->visc_c * ET;
+    const double *r = nt->visc_ref;
+    for (int64_t f = 0; f < nf; f++) {
+        const double eN = nt->eps[0][f] - (eps0_N ? eps0_N[f] : 0.0);
+        nt->sig[0][f] += cN * (eN - r[f]);
+        nt->sig[1][f] += cT * (nt->eps[1][f] - r[nf + f]);
+        nt->sig[2][f] += cT * (nt->eps[2][f] - r[2 * nf + f]);
+    }
+}
+
 static int evaluate(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const double *q,
                     const double *eps0_N, int want_tangent, double *rnorm, double *reac_norm,
                     double *facet_norm)
@@ -274,6 +302,8 @@ static int evaluate(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const dou
         return lasr_error(ctx, st, "newton: facet law %s failed", nt->law.ops->name);
     if (st > 0)
         return st; /* recoverable: the caller may cut the step */
+    if (nt->visc_c > 0)
+        add_viscous_stress(nt, eps0_N);
     lasr_mech_internal_force(nt->me, nt->sig[0], nt->sig[1], nt->sig[2], nt->fint);
     add_spring_forces(bc, q, nt->fint);
     double f2 = 0;
@@ -310,7 +340,7 @@ static int factorize(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, int use_
     if (use_tangent) {
         /* Regularization: β times the elastic moduli on the diagonal of every facet's D, so
          * that a fully cracked facet (secant 0) keeps a little stiffness. */
-        const double beta = nt->o.regularization;
+        const double beta = nt->o.regularization + nt->visc_c;
         if (beta > 0)
             for (int64_t f = 0; f < nt->nf; f++) {
                 nt->tangent[0 * nt->nf + f] += beta * EN;
@@ -319,7 +349,7 @@ static int factorize(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, int use_
             }
         lasr_mech_assemble(nt->me, nt->tangent, 0, 0, nt->K.val);
     } else {
-        lasr_mech_assemble(nt->me, NULL, EN, ET, nt->K.val);
+        lasr_mech_assemble(nt->me, NULL, (1.0 + nt->visc_c) * EN, (1.0 + nt->visc_c) * ET, nt->K.val);
     }
     add_spring_stiffness(bc, &nt->K);
     for (int64_t c = 0; c < nt->ndof; c++) {
@@ -644,3 +674,24 @@ void lasr_newton_forget(lasr_newton *nt)
 }
 
 void lasr_newton_set_stats(lasr_newton *nt, const lasr_newton_stats *st) { nt->st = *st; }
+
+int lasr_newton_set_viscosity(lasr_ctx *ctx, lasr_newton *nt, double c, const double *q_ref,
+                              const double *eps0_ref)
+{
+    if (!(c >= 0) || !isfinite(c) || (c > 0 && !q_ref))
+        return lasr_error(ctx, LASR_ERR_INTERNAL, "newton: invalid viscosity %g", c);
+    if (c > 0) {
+        const int64_t nf = nt->nf;
+        if (!nt->visc_ref && !(nt->visc_ref = malloc(3 * (size_t)nf * sizeof(double))))
+            return lasr_error(ctx, LASR_ERR_NOMEM, "newton: out of memory");
+        double *r = nt->visc_ref;
+        lasr_mech_strains(nt->me, q_ref, r, r + nf, r + 2 * nf);
+        if (eps0_ref)
+            for (int64_t f = 0; f < nf; f++)
+                r[f] -= eps0_ref[f];
+    }
+    if (c != nt->visc_c)
+        nt->factor_valid = 0; /* the kept matrix is of the other viscosity */
+    nt->visc_c = c;
+    return LASR_OK;
+}
