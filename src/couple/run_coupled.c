@@ -357,9 +357,9 @@ static double update_eigenstrain(coupled *c)
  * with 200 BFGS iterations the residual stays 10³–10⁴ times the tolerance, carried mostly
  * by particle moments; pseudo-time relaxation towards the static state crept at 7 % per
  * step), as at a snap-through of a cluster of facets, while the same increment with the
- * viscous stress converges.  The
- * state then lags the static one by about η (minutes against the months of the gel), and
- * the count of such equilibria and the largest η/Δt are reported (summary.json stats).
+ * viscous stress converges.  The state then lags the static one by about η (minutes
+ * against the months of the gel), and the count of such equilibria and the largest η/Δt
+ * are reported (summary.json stats; counted from the start or the restart of the run).
  * Sticky: once a step needed it, later steps start with it, up to the next
  * synchronisation point (c->visc_sticky, cleared there, so a restart repeats the run). */
 #define VISC_LEVELS 4
