@@ -209,6 +209,9 @@ int lasr_newton_solve(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const d
  * static problem).  The reference strains are computed here (q_ref is not kept). */
 int lasr_newton_set_viscosity(lasr_ctx *ctx, lasr_newton *nt, double c, const double *q_ref,
                               const double *eps0_ref);
+/* ‖force of the viscous stresses‖ on the free DOFs after the last call if it converged with
+ * viscosity on (its static residual: how far the state is from a static equilibrium), else 0. */
+double lasr_newton_viscous_force(const lasr_newton *nt);
 /* Accept the last solution: trial history becomes the committed history. */
 void lasr_newton_commit(lasr_newton *nt);
 /* Tractions of the last evaluation (comp 0 N, 1 M, 2 L) [n_facets], MPa. */

@@ -116,6 +116,7 @@ typedef struct coupled {
     int64_t viscous_eq;        /* equilibria solved with the viscous stress */
     double visc_max;           /* largest η_eff/Δt used */
     int visc_sticky;           /* a step since the last synchronisation point needed the viscous stress */
+    double visc_force_max;     /* largest ‖viscous force‖ / force scale of those equilibria */
 } coupled;
 
 static void coupled_free(coupled *c)
@@ -408,6 +409,9 @@ static int equilibrate(lasr_ctx *ctx, coupled *c, int max_sub, double t, double 
                 c->viscous_eq++;
                 c->visc_sticky = 1;
                 c->visc_max = fmax(c->visc_max, ldexp(c->eta / ((w - w_done) * dt), 2 * (level - 1)));
+                const lasr_newton_stats *ns = lasr_newton_get_stats(c->nt);
+                if (ns->last_reference > 0)
+                    c->visc_force_max = fmax(c->visc_force_max, lasr_newton_viscous_force(c->nt) / ns->last_reference);
                 level = level > 1 ? level - 1 : 1;
             }
             memcpy(c->q_last, c->q, (size_t)ndof * sizeof(double));
@@ -573,6 +577,7 @@ static void fill_summary(coupled *c, lasr_summary *sum)
         if (c->eta > 0.0) {
             lasr_summary_int(sum, "stats.viscous_equilibria", c->viscous_eq);
             lasr_summary_num(sum, "stats.max_viscosity_eta_over_dt", c->visc_max);
+            lasr_summary_num(sum, "stats.max_viscous_force_ratio", c->visc_force_max);
         }
     }
 }

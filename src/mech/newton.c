@@ -73,7 +73,9 @@ struct lasr_newton {
     int analyzed, factor_valid;
     int prev_iters;            /* iterations of the previous call (refactor_every rule) */
     double visc_c;             /* viscosity c = η/Δt, 0 = off */
-    double *visc_ref;          /* [3 nf] mechanical strains (ε_N − ε⁰_N, ε_M, ε_L) of the reference */
+    double *visc_ref;          /* [6 nf] mechanical strains (ε_N − ε⁰_N, ε_M, ε_L) of the reference,
+                                  then 3 nf of scratch for the viscous stresses */
+    double visc_force;         /* ‖viscous force‖ on the free DOFs after the last converged call */
     const lasr_bc *bc_seen;
     int64_t bc_version;
     lasr_newton_stats st;
@@ -274,6 +276,29 @@ static void add_viscous_stress(lasr_newton *nt, const double *eps0_N)
         nt->sig[1][f] += cT * (nt->eps[1][f] - r[nf + f]);
         nt->sig[2][f] += cT * (nt->eps[2][f] - r[2 * nf + f]);
     }
+}
+
+/* ‖f_v‖ on the free DOFs, f_v the internal force of the viscous stresses alone at the last
+ * evaluation: at a converged viscous equilibrium, the static residual f_ext − f_int,law.
+ * Uses dq (free at the end of a call) and the scratch half of visc_ref. */
+static double viscous_force_norm(lasr_newton *nt, const lasr_bc *bc, const double *eps0_N)
+{
+    double EN, ET;
+    nt->law.ops->elastic_moduli(nt->law.params, &EN, &ET);
+    const int64_t nf = nt->nf;
+    const double *r = nt->visc_ref;
+    double *sv[3] = {nt->visc_ref + 3 * nf, nt->visc_ref + 4 * nf, nt->visc_ref + 5 * nf};
+    for (int64_t f = 0; f < nf; f++) {
+        sv[0][f] = nt->visc_c * EN * (nt->eps[0][f] - (eps0_N ? eps0_N[f] : 0.0) - r[f]);
+        sv[1][f] = nt->visc_c * ET * (nt->eps[1][f] - r[nf + f]);
+        sv[2][f] = nt->visc_c * ET * (nt->eps[2][f] - r[2 * nf + f]);
+    }
+    lasr_mech_internal_force(nt->me, sv[0], sv[1], sv[2], nt->dq);
+    double s2 = 0;
+    for (int64_t d = 0; d < nt->ndof; d++)
+        if (!lasr_bc_is_fixed(bc, d))
+            s2 += nt->dq[d] * nt->dq[d];
+    return sqrt(s2);
 }
 
 static int evaluate(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const double *q,
@@ -624,6 +649,7 @@ int lasr_newton_solve(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const d
     nt->st.last_iterations = k;
     nt->st.last_residual = r;
     nt->st.last_reference = ref;
+    nt->visc_force = conv && nt->visc_c > 0 ? viscous_force_norm(nt, bc, eps0_N) : 0.0;
     if (conv)
         nt->st.max_residual = fmax(nt->st.max_residual, r);
     *outcome = conv ? LASR_NEWTON_CONVERGED : LASR_NEWTON_NOT_CONVERGED;
@@ -675,6 +701,8 @@ void lasr_newton_forget(lasr_newton *nt)
 
 void lasr_newton_set_stats(lasr_newton *nt, const lasr_newton_stats *st) { nt->st = *st; }
 
+double lasr_newton_viscous_force(const lasr_newton *nt) { return nt->visc_force; }
+
 int lasr_newton_set_viscosity(lasr_ctx *ctx, lasr_newton *nt, double c, const double *q_ref,
                               const double *eps0_ref)
 {
@@ -682,7 +710,7 @@ int lasr_newton_set_viscosity(lasr_ctx *ctx, lasr_newton *nt, double c, const do
         return lasr_error(ctx, LASR_ERR_INTERNAL, "newton: invalid viscosity %g", c);
     if (c > 0) {
         const int64_t nf = nt->nf;
-        if (!nt->visc_ref && !(nt->visc_ref = malloc(3 * (size_t)nf * sizeof(double))))
+        if (!nt->visc_ref && !(nt->visc_ref = malloc(6 * (size_t)nf * sizeof(double))))
             return lasr_error(ctx, LASR_ERR_NOMEM, "newton: out of memory");
         double *r = nt->visc_ref;
         lasr_mech_strains(nt->me, q_ref, r, r + nf, r + 2 * nf);

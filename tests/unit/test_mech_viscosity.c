@@ -9,6 +9,8 @@
  *    u = e·x is the static solution and has no mechanical strain, so the viscous problem
  *    (reference q = 0, ε⁰_ref = 0) has the same solution (to 1e-9) and zero tractions:
  *    the viscous stress acts on the mechanical strain ε − ε⁰, not on the expansion;
+ *  - the reported viscous force (the static residual of a viscous state) is c/(1+c)|f|
+ *    for q_ref = 0, zero for the free expansion and after c = 0;
  *  - c = 0 afterwards gives back the static solution bit for bit;
  *  - a negative or non-finite c is refused.
  */
@@ -59,9 +61,21 @@ static void pressure_case(lasr_ctx *ctx, const lasr_mesh *m, const lasr_mech *me
         double amax, d = max_abs_diff(qv, qs, (1.0 + 0.5 * c * k) / (1.0 + c), nd, &amax);
         printf("pressure, q_ref = %g q_s: max |q - closed form| = %.3g of %.3g\n", 0.5 * k, d, amax);
         CHECK(amax > 0 && d <= 1e-9 * amax);
+        if (k == 0) {
+            /* the viscous force c K q_v = c/(1+c) f is what the state lacks of static equilibrium */
+            const double *fe = lasr_bc_force(bc);
+            double f2 = 0;
+            for (int64_t dd = 0; dd < nd; dd++)
+                if (!lasr_bc_is_fixed(bc, dd))
+                    f2 += fe[dd] * fe[dd];
+            const double want = c / (1.0 + c) * sqrt(f2), got = lasr_newton_viscous_force(nt);
+            printf("viscous force %.12g, expected c/(1+c) |f| = %.12g\n", got, want);
+            CHECK(want > 0 && fabs(got - want) <= 1e-9 * want);
+        }
     }
     CHECK(lasr_newton_set_viscosity(ctx, nt, 0.0, NULL, NULL) == 0);
     CHECK(lasr_newton_solve(ctx, nt, bc, NULL, q0, &out) == 0 && out == LASR_NEWTON_CONVERGED);
+    CHECK(lasr_newton_viscous_force(nt) == 0.0);
     CHECK(memcmp(q0, qs, (size_t)nd * sizeof *qs) == 0);
     CHECK(lasr_newton_set_viscosity(ctx, nt, -1.0, qref, NULL) != 0);
     lasr_error_clear(ctx);
@@ -100,6 +114,7 @@ static void eigenstrain_case(lasr_ctx *ctx, const lasr_mesh *m, const lasr_mech 
     CHECK(amax > 0 && d <= 1e-9 * amax);
     /* E0 e = 44 MPa would be the traction of the fully restrained expansion */
     CHECK(tmax <= 1e-9 * 43748 * 1e-3);
+    CHECK(lasr_newton_viscous_force(nt) <= 1e-9 * lasr_newton_get_stats(nt)->last_reference + 1e-12);
     CHECK(lasr_newton_set_viscosity(ctx, nt, 0.0, NULL, NULL) == 0);
     free(e0);
     free(qs);
