@@ -262,37 +262,41 @@ static void add_spring_stiffness(const lasr_bc *bc, lasr_csc *K)
     }
 }
 
-/* σ_v = c E ∘ (mechanical strain − that of the reference) onto the law's tractions. */
-static void add_viscous_stress(lasr_newton *nt, const double *eps0_N)
+/* σ_v = c E ∘ (mechanical strain − that of the reference) of the last strains, into
+ * the scratch half of visc_ref (sv[k] point there). */
+static void viscous_stress(lasr_newton *nt, const double *eps0_N, double *sv[3])
 {
     double EN, ET;
     nt->law.ops->elastic_moduli(nt->law.params, &EN, &ET);
     const int64_t nf = nt->nf;
     const double cN = nt->visc_c * EN, cT = nt->visc_c * ET;
     const double *r = nt->visc_ref;
+    for (int k = 0; k < 3; k++)
+        sv[k] = nt->visc_ref + (3 + k) * nf;
     for (int64_t f = 0; f < nf; f++) {
-        const double eN = nt->eps[0][f] - (eps0_N ? eps0_N[f] : 0.0);
-        nt->sig[0][f] += cN * (eN - r[f]);
-        nt->sig[1][f] += cT * (nt->eps[1][f] - r[nf + f]);
-        nt->sig[2][f] += cT * (nt->eps[2][f] - r[2 * nf + f]);
+        sv[0][f] = cN * (nt->eps[0][f] - (eps0_N ? eps0_N[f] : 0.0) - r[f]);
+        sv[1][f] = cT * (nt->eps[1][f] - r[nf + f]);
+        sv[2][f] = cT * (nt->eps[2][f] - r[2 * nf + f]);
     }
+}
+
+/* The viscous stresses onto the law's tractions. */
+static void add_viscous_stress(lasr_newton *nt, const double *eps0_N)
+{
+    double *sv[3];
+    viscous_stress(nt, eps0_N, sv);
+    for (int k = 0; k < 3; k++)
+        for (int64_t f = 0; f < nt->nf; f++)
+            nt->sig[k][f] += sv[k][f];
 }
 
 /* ‖f_v‖ on the free DOFs, f_v the internal force of the viscous stresses alone at the last
  * evaluation: at a converged viscous equilibrium, the static residual f_ext − f_int,law.
- * Uses dq (free at the end of a call) and the scratch half of visc_ref. */
+ * Uses dq as scratch (free at the end of a call). */
 static double viscous_force_norm(lasr_newton *nt, const lasr_bc *bc, const double *eps0_N)
 {
-    double EN, ET;
-    nt->law.ops->elastic_moduli(nt->law.params, &EN, &ET);
-    const int64_t nf = nt->nf;
-    const double *r = nt->visc_ref;
-    double *sv[3] = {nt->visc_ref + 3 * nf, nt->visc_ref + 4 * nf, nt->visc_ref + 5 * nf};
-    for (int64_t f = 0; f < nf; f++) {
-        sv[0][f] = nt->visc_c * EN * (nt->eps[0][f] - (eps0_N ? eps0_N[f] : 0.0) - r[f]);
-        sv[1][f] = nt->visc_c * ET * (nt->eps[1][f] - r[nf + f]);
-        sv[2][f] = nt->visc_c * ET * (nt->eps[2][f] - r[2 * nf + f]);
-    }
+    double *sv[3];
+    viscous_stress(nt, eps0_N, sv);
     lasr_mech_internal_force(nt->me, sv[0], sv[1], sv[2], nt->dq);
     double s2 = 0;
     for (int64_t d = 0; d < nt->ndof; d++)
