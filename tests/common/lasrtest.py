@@ -49,6 +49,16 @@ def series(folder):
     return {k: [float(r[k]) for r in rows] for k in rows[0]} if rows else {}
 
 
+def n_rows(folder):
+    """Complete data rows in folder/series.csv so far (0 before it exists): lets the fault
+    tests act on a running process at a given point of its output."""
+    try:
+        with open(os.path.join(folder, "series.csv")) as f:
+            return max(0, f.read().count("\n") - 1)
+    except OSError:
+        return 0
+
+
 def summary(folder):
     with open(os.path.join(folder, "summary.json")) as f:
         return json.load(f)

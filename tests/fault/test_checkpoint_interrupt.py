@@ -27,7 +27,7 @@ import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "common"))
 import h5py
-from lasrtest import LASR, SRC, TMP, Checks, fresh_tmp, run, series
+from lasrtest import LASR, SRC, TMP, Checks, fresh_tmp, n_rows, run, series
 
 check = Checks()
 fresh_tmp()
@@ -39,14 +39,6 @@ def text_without_wall(folder):
         lines = f.read().splitlines()
     w = lines[0].split(",").index("wall_s")
     return [",".join(v for i, v in enumerate(l.split(",")) if i != w) for l in lines]
-
-
-def n_rows(folder):
-    try:
-        with open(os.path.join(folder, "series.csv")) as f:
-            return max(0, f.read().count("\n") - 1)
-    except OSError:
-        return 0
 
 
 def signal_at_rows(args, folder, rows, sig):

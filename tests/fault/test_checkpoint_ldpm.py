@@ -23,7 +23,7 @@ import time
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "common"))
 import h5py
 import numpy as np
-from lasrtest import LASR, SRC, TMP, Checks, fresh_tmp, run
+from lasrtest import LASR, SRC, TMP, Checks, fresh_tmp, n_rows, run
 
 check = Checks()
 fresh_tmp()
@@ -37,14 +37,6 @@ def text_without_wall(folder):
         lines = f.read().splitlines()
     w = lines[0].split(",").index("wall_s")
     return [",".join(v for i, v in enumerate(l.split(",")) if i != w) for l in lines]
-
-
-def n_rows(folder):
-    try:
-        with open(os.path.join(folder, "series.csv")) as f:
-            return max(0, f.read().count("\n") - 1)
-    except OSError:
-        return 0
 
 
 def kill_at_rows(args, folder, rows):

@@ -30,7 +30,7 @@ import time
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "common"))
 import h5py
 import numpy as np
-from lasrtest import LASR, SRC, TMP, Checks, fresh_tmp, run
+from lasrtest import LASR, SRC, TMP, Checks, fresh_tmp, n_rows, run
 
 check = Checks()
 fresh_tmp()
@@ -73,14 +73,6 @@ def outputs_valid(folder, what):
             print("result.h5:", e, file=sys.stderr)
         check(ok, "%s: result.h5 opens and has /mesh" % what)
     check(not os.path.exists(os.path.join(folder, "summary.json")), "%s: no summary.json" % what)
-
-
-def n_rows(folder):
-    try:
-        with open(os.path.join(folder, "series.csv")) as f:
-            return max(0, f.read().count("\n") - 1)
-    except OSError:
-        return 0
 
 
 def start(args):

@@ -20,7 +20,7 @@ import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "common"))
 import h5py
-from lasrtest import LASR, SRC, TMP, Checks, fresh_tmp, run, summary
+from lasrtest import LASR, SRC, TMP, Checks, fresh_tmp, n_rows, run, summary
 
 check = Checks()
 fresh_tmp()
@@ -28,14 +28,6 @@ scene = os.path.join(SRC, "tests/fault/data/checkpoint_small.yaml")
 work = os.path.join(TMP, "stop")
 args = ["run", scene, "-o", work, "--quiet", "--set", "checkpoint.every_steps=1", "--set",
         "checkpoint.every_minutes=1e5", "--set", "output.fields=false", "--set", "time.end_days=100"]
-
-
-def n_rows(folder):
-    try:
-        with open(os.path.join(folder, "series.csv")) as f:
-            return max(0, f.read().count("\n") - 1)
-    except OSError:
-        return 0
 
 
 p = subprocess.Popen([LASR] + args, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
