@@ -383,8 +383,8 @@ static int equilibrate(lasr_ctx *ctx, coupled *c, int max_sub, double t, double 
         for (int64_t f = 0; f < nf; f++)
             c->eps0_try[f] = (1.0 - w) * c->eps0_last[f] + w * c->eps0[f];
         int rc = LASR_OK;
+        double cv = 0.0; /* the viscosity η/Δt of this attempt */
         if (may_visc) {
-            double cv = 0.0;
             if (level > 0) {
                 cv = ldexp(c->eta / ((w - w_done) * dt), 2 * (level - 1));
                 for (int64_t f = 0; f < nf; f++)
@@ -408,7 +408,7 @@ static int equilibrate(lasr_ctx *ctx, coupled *c, int max_sub, double t, double 
             if (level > 0) {
                 c->viscous_eq++;
                 c->visc_sticky = 1;
-                c->visc_max = fmax(c->visc_max, ldexp(c->eta / ((w - w_done) * dt), 2 * (level - 1)));
+                c->visc_max = fmax(c->visc_max, cv);
                 const lasr_newton_stats *ns = lasr_newton_get_stats(c->nt);
                 if (ns->last_reference > 0)
                     c->visc_force_max = fmax(c->visc_force_max, lasr_newton_viscous_force(c->nt) / ns->last_reference);
