@@ -1,9 +1,10 @@
 /* cmd_run.c — `lasr run` and `lasr study`: validate, pick the runner of the scene's
  * physics, and write summary.json (status ok / failed / interrupted, message, version,
  * timings) whatever the outcome once the output folder exists.
- * `lasr run --restart DIR` continues the coupled run in DIR from DIR/checkpoint.h5: the
- * scenario is the resolved one saved in the checkpoint (no SCENARIO, --set or -o: the
- * continuation must compute what the first run would have), the outputs continue in DIR,
+ * `lasr run [SCENARIO] --restart DIR` continues the coupled run in DIR from DIR/checkpoint.h5:
+ * the scenario is the resolved one saved in the checkpoint, changed at most in solver.* and
+ * checkpoint.* keys (by --set, or by a SCENARIO that must equal it in every other key: the
+ * continuation must compute what the first run would have; no -o), the outputs continue in DIR,
  * and summary.json is removed first (it is rewritten at the end).  A folder whose
  * checkpoint is final and that has its summary.json holds a finished run: refused. */
 #include "cli.h"
@@ -11,6 +12,7 @@
 #include "lasr/run.h"
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
@@ -55,15 +57,64 @@ static int restart_may_set(const char *kv)
     return strncmp(kv, "solver.", 7) == 0 || strncmp(kv, "checkpoint.", 11) == 0;
 }
 
-/* `lasr run --restart DIR [--set solver.KEY=VALUE]...`. */
+/* The next line of a resolved scenario (one "key: value" per line, defaults marked
+ * "# (default) ") that restart_may_set does not exempt, without the marker; NULL at the end.
+ * *len gets its length, *p moves past it. */
+static const char *next_fixed_line(const char **p, size_t *len)
+{
+    while (**p) {
+        const char *l = *p, *e = strchr(l, '\n');
+        size_t n = e ? (size_t)(e - l) : strlen(l);
+        *p = e ? e + 1 : l + n;
+        static const char mark[] = "# (default) ";
+        if (strncmp(l, mark, sizeof mark - 1) == 0) {
+            l += sizeof mark - 1;
+            n -= sizeof mark - 1;
+        }
+        if (n == 0 || l[0] == '#' || restart_may_set(l))
+            continue;
+        *len = n;
+        return l;
+    }
+    return NULL;
+}
+
+/* `lasr run SCENARIO.yaml [--set ...] --restart DIR` (interface.md): the scenario given must
+ * be the checkpoint's in every key but solver.* and checkpoint.*. */
+static int same_scene(lasr_ctx *ctx, const lasr_scenario *s, const char *saved, const char *input, const char *dir)
+{
+    char *mine = lasr_scn_resolved_yaml(s);
+    if (!mine)
+        return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
+    const char *a = mine, *b = saved;
+    size_t na = 0, nb = 0;
+    int rc = LASR_OK;
+    for (;;) {
+        const char *la = next_fixed_line(&a, &na), *lb = next_fixed_line(&b, &nb);
+        if (!la && !lb)
+            break;
+        if (!la || !lb || na != nb || strncmp(la, lb, na) != 0) {
+            const char *l = la ? la : lb;
+            size_t n = la ? na : nb;
+            rc = lasr_error(ctx, LASR_ERR_INPUT,
+                            "--restart %s: %s (with --set) is not the scene saved in the checkpoint: it differs at "
+                            "'%.*s' (only solver.* and checkpoint.* keys may change on a restart)",
+                            dir, input, (int)(n < 300 ? n : 300), l);
+            break;
+        }
+    }
+    free(mine);
+    return rc;
+}
+
+/* `lasr run [SCENARIO.yaml] --restart DIR [--set ...]`: without a scenario file the
+ * checkpoint's own, with overrides of solver.* and checkpoint.* keys only. */
 static int restart(lasr_ctx *ctx, const lasr_cli *cli, char *dir, size_t dir_size, double t0)
 {
-    if (cli->input || cli->outdir)
+    if (cli->outdir)
         return lasr_error(ctx, LASR_ERR_INPUT,
-                          "--restart %s continues the run saved there with its own scenario: give no "
-                          "scenario file or -o",
-                          cli->restart);
-    for (int i = 0; i < cli->n_set; i++)
+                          "--restart %s continues the run in that folder: give no -o", cli->restart);
+    for (int i = 0; i < cli->n_set && !cli->input; i++)
         if (!restart_may_set(cli->set[i]))
             return lasr_error(ctx, LASR_ERR_INPUT,
                               "--restart %s: --set %s: only solver.* and checkpoint.* keys may change on a "
@@ -86,7 +137,13 @@ static int restart(lasr_ctx *ctx, const lasr_cli *cli, char *dir, size_t dir_siz
                           "summary.json)", dir);
     }
     lasr_scenario *s = NULL;
-    rc = lasr_scenario_load_string(ctx, cp->scenario_yaml, cp->scenario_name, cli->n_set, cli->set, &s);
+    if (cli->input) {
+        rc = lasr_scenario_load(ctx, cli->input, cli->n_set, cli->set, &s);
+        if (rc == LASR_OK)
+            rc = same_scene(ctx, s, cp->scenario_yaml, cli->input, dir);
+    } else {
+        rc = lasr_scenario_load_string(ctx, cp->scenario_yaml, cp->scenario_name, cli->n_set, cli->set, &s);
+    }
     runner_fn run = rc == LASR_OK ? lasr_app_pick_runner(ctx, s, 0) : NULL;
     if (rc == LASR_OK && run != lasr_run_coupled)
         rc = ctx->status ? ctx->status

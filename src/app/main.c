@@ -20,7 +20,7 @@ static const char usage[] =
     "usage:\n"
     "  lasr run      SCENARIO.yaml [-o DIR] [--set KEY=VALUE]... [--force] [--quiet]\n"
     "                              [--progress auto|always|never]\n"
-    "  lasr run      --restart DIR [--set solver.KEY=V]... [--quiet]\n"
+    "  lasr run      [SCENARIO.yaml] --restart DIR [--set KEY=V]... [--quiet]\n"
     "                                                   continue a coupled run from DIR/checkpoint.h5\n"
     "  lasr check    SCENARIO.yaml [--set KEY=VALUE]...   validate only, writes nothing\n"
     "  lasr mesh     SCENARIO.yaml -o DIR [--set ...]     mesostructure only: mesh.h5, mesh.xdmf\n"

@@ -16,8 +16,9 @@ every 10 days, fields every second row, a checkpoint every fifth coupling step a
    uninterrupted run's in every column but wall_s, character for character (the
    synchronisation points make the continuation bit-identical: run_coupled.c banner), and
    result.h5 has the same steps with bit-identical displacements.
-3. Refusals (exit 2, nothing changed): --restart of a finished folder; with a scenario
-   file; of a folder without checkpoint; of a checkpoint whose mesh hash does not match
+3. Refusals (exit 2, nothing changed): --restart of a finished folder; with -o (the
+   continuation stays in its folder; a scenario file is accepted, interface.md, and
+   checked against the saved scene in test_restart_set.py); of a folder without checkpoint; of a checkpoint whose mesh hash does not match
    the regenerated mesh (series.csv is left as it was).
 """
 import os
@@ -153,8 +154,9 @@ if os.path.exists(os.path.join(work, "summary.json")):
 # 3. refusals
 rc, err = run(["run", "--restart", ref, "--quiet"])
 check(rc == 2 and "finished" in err, "restart of a finished run: exit 2 (%d: %s)" % (rc, err.strip()))
-rc, err = run(["run", scene, "--restart", ref, "--quiet"])
-check(rc == 2 and "no scenario" in err, "restart with a scenario file: exit 2 (%d: %s)" % (rc, err.strip()))
+rc, err = run(["run", scene, "--restart", ref, "-o", os.path.join(TMP, "elsewhere"), "--quiet"])
+check(rc == 2 and "-o" in err and not os.path.exists(os.path.join(TMP, "elsewhere")),
+      "restart with -o: exit 2 (%d: %s)" % (rc, err.strip()))
 empty = os.path.join(TMP, "empty")
 os.makedirs(empty)
 rc, err = run(["run", "--restart", empty, "--quiet"])
