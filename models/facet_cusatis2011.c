@@ -57,7 +57,7 @@
  * elastic steps and the clamps at σ = 0 dissipate nothing (the path reaches zero stress
  * elastically).  With E_d ≠ E0 the densified unloading branch is elastic with modulus E_d.
  * Tangent: see facet_cusatis2011.h (secant: symmetric; consistent: not symmetric on the
- * boundaries).
+ * boundaries; hybrid: consistent inside the fracture envelope, secant elsewhere).
  */
 #include "facet_cusatis2011.h"
 
@@ -138,9 +138,11 @@ const lasr_key_def lasr_keys_facet_cusatis2011[] = {
      LASR_KEY_MIN_EXCLUSIVE | LASR_KEY_MAX_EXCLUSIVE, "-", NULL,
      "long-facet guard threshold chi: facets with length >= chi l_t keep G_t by a lower "
      "strength (default 0.99)"},
-    {"material.tangent", LASR_T_ENUM, "secant", 0, 0, 0, "", "secant|consistent",
-     "tangent the facet law hands to full Newton: secant (symmetric) or consistent "
-     "(exact derivative of the update, not symmetric on the boundaries)"},
+    {"material.tangent", LASR_T_ENUM, "secant", 0, 0, 0, "", "secant|consistent|hybrid",
+     "matrix the facet law hands to the Newton driver: secant (symmetric), consistent "
+     "(exact derivative of the update, not symmetric on the boundaries) or hybrid (consistent "
+     "inside the fracture envelope, where a partly closed crack reloads with E0; secant on the "
+     "boundaries: symmetric)"},
     {NULL, 0, NULL, 0, 0, 0, NULL, NULL, NULL},
 };
 
@@ -202,6 +204,8 @@ int lasr_facet_cusatis_set_choice(lasr_facet_cusatis_params *p, const char *key,
         p->tangent = LASR_CUSATIS_TANGENT_SECANT;
     else if (strcmp(v, "consistent") == 0)
         p->tangent = LASR_CUSATIS_TANGENT_CONSISTENT;
+    else if (strcmp(v, "hybrid") == 0)
+        p->tangent = LASR_CUSATIS_TANGENT_HYBRID;
     else
         return -1;
     return 0;
@@ -246,8 +250,8 @@ int lasr_facet_cusatis_params_check(const lasr_facet_cusatis_params *p, char *ms
         why = "Ed_ratio must be > 0 and beta in [0, 1]";
     else if (!(p->chi_long > 0 && p->chi_long < 1))
         why = "long_facet_chi must be in (0, 1)";
-    else if (!(p->tangent == LASR_CUSATIS_TANGENT_SECANT ||
-               p->tangent == LASR_CUSATIS_TANGENT_CONSISTENT))
+    else if (!(p->tangent == LASR_CUSATIS_TANGENT_SECANT || p->tangent == LASR_CUSATIS_TANGENT_CONSISTENT ||
+               p->tangent == LASR_CUSATIS_TANGENT_HYBRID))
         why = "unknown tangent kind";
     if (why && msg && msg_size > 0)
         snprintf(msg, (size_t)msg_size, "facet law cusatis2011: %s", why);
@@ -321,7 +325,7 @@ typedef struct {
     double E0, alpha, sqa, G, c4, n_t, Hs_a;
     double sig_c0, eps_c0, eps_c1, eps_V0, Hc0, Hc1, kc1, kc2, beta, Ed;
     double mu0, mu_inf, sN0;
-    int consistent;
+    int consistent, hybrid;
 } law_consts;
 
 static void consts_of(const lasr_facet_cusatis_params *p, law_consts *c)
@@ -347,6 +351,7 @@ static void consts_of(const lasr_facet_cusatis_params *p, law_consts *c)
     c->mu_inf = p->mu_inf;
     c->sN0 = p->sigma_N0;
     c->consistent = p->tangent == LASR_CUSATIS_TANGENT_CONSISTENT;
+    c->hybrid = p->tangent == LASR_CUSATIS_TANGENT_HYBRID;
 }
 
 /* Fracture branch (ε_N > 0).  ho: committed history; sig[3] and K[9] (row-major N, M, L;
@@ -413,43 +418,44 @@ static double fracture(const law_consts *c, double st, double Ht, double eN, dou
     const double Ad[3] = {1.0, a, a};
     for (int i = 0; i < 9; i++)
         K[i] = 0.0;
-    if (!c->consistent || reg == 1) {
+    /* hybrid: the consistent tangent inside the envelope, where it is symmetric */
+    if (!(c->consistent || (c->hybrid && reg == 0)) || reg == 1) {
         for (int i = 0; i < 3; i++)
             K[4 * i] = r * Ad[i];
         return diss;
     }
-    /* dσ_i/dε_j = r A_ij − r g_i g_j/ε² + (g_i/ε) ds/dε_j */
-    double ds[3];
-    if (reg == 0) {
-        for (int j = 0; j < 3; j++)
-            ds[j] = E0 * (g[j] / e); /* ∂ε/∂ε_j = g_j/ε */
-    } else {
-        /* ds/dε_j = σ_bt [dlnσ_bt/dω ∂ω/∂ε_j + dlnσ_bt/dε_max ∂ε_max/∂ε_j] */
-        const double dR = sinw * cosw * (1.0 - c->c4) / R;
-        const double dl0 = -(cosw + dR) / Dn; /* dlnσ0/dω */
-        double dlw = dl0, dle = 0.0;
-        if (x > 0) {
-            double dH0 = 0.0;
-            /* dH0/dω ∝ (2ω/π)^(n_t − 1) is unbounded at ω → 0 for n_t < 1: evaluated at
-             * ω ≥ 1.6e-12 rad so that the tangent stays finite */
-            if (c->n_t != 0.0)
-                dH0 = (Ht - c->Hs_a) * c->n_t * (2.0 / M_PI) * pow(fmax(tw, 1e-12), c->n_t - 1.0);
-            /* lnσ_bt = lnσ0 − H0 (ε_max − σ0/E0)/σ0 */
-            dlw = dl0 - (dH0 * x / sig0 - H0 * dl0 / E0 - H0 * x * dl0 / sig0);
-            dle = -H0 / sig0;
-        }
-        /* ω = atan2(ε_N, √α ε_T): ∂ω/∂ε_N = √α ε_T/ε², ∂ω/∂ε_T = −√α ε_N/ε² */
-        const double dwN = (c->sqa * eT / e) / e, dwT = -(c->sqa * eN / e) / e;
-        const double deN = (emax > 0 && eN >= ho[LASR_CUSATIS_H_EPS_NMAX]) ? eNmax / emax : 0.0;
-        const double deT =
-            (emax > 0 && eT > 0 && eT >= ho[LASR_CUSATIS_H_EPS_TMAX]) ? a * eTmax / emax : 0.0;
-        const double uM = eT > 0 ? eM / eT : 0.0, uL = eT > 0 ? eL / eT : 0.0;
-        ds[0] = s * (dlw * dwN + dle * deN);
-        const double dsT = s * (dlw * dwT + dle * deT);
-        ds[1] = dsT * uM;
-        ds[2] = dsT * uL;
-    }
     const double gn[3] = {g[0] / e, g[1] / e, g[2] / e}; /* no ε² (underflow of tiny strains) */
+    if (reg == 0) {
+        /* inside the envelope ds/dε_j = E0 g_j/ε: r A + (E0 − r) ĝĝᵀ, symmetric to the bit */
+        const double w = E0 - r;
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++)
+                K[3 * i + j] = (i == j ? r * Ad[i] : 0.0) + w * (gn[i] * gn[j]);
+        return diss;
+    }
+    /* dσ_i/dε_j = r A_ij − r g_i g_j/ε² + (g_i/ε) ds/dε_j */
+    /* on the boundary: ds/dε_j = σ_bt [dlnσ_bt/dω ∂ω/∂ε_j + dlnσ_bt/dε_max ∂ε_max/∂ε_j] */
+    const double dR = sinw * cosw * (1.0 - c->c4) / R;
+    const double dl0 = -(cosw + dR) / Dn; /* dlnσ0/dω */
+    double dlw = dl0, dle = 0.0;
+    if (x > 0) {
+        double dH0 = 0.0;
+        /* dH0/dω ∝ (2ω/π)^(n_t − 1) is unbounded at ω → 0 for n_t < 1: evaluated at
+         * ω ≥ 1.6e-12 rad so that the tangent stays finite */
+        if (c->n_t != 0.0)
+            dH0 = (Ht - c->Hs_a) * c->n_t * (2.0 / M_PI) * pow(fmax(tw, 1e-12), c->n_t - 1.0);
+        /* lnσ_bt = lnσ0 − H0 (ε_max − σ0/E0)/σ0 */
+        dlw = dl0 - (dH0 * x / sig0 - H0 * dl0 / E0 - H0 * x * dl0 / sig0);
+        dle = -H0 / sig0;
+    }
+    /* ω = atan2(ε_N, √α ε_T): ∂ω/∂ε_N = √α ε_T/ε², ∂ω/∂ε_T = −√α ε_N/ε² */
+    const double dwN = (c->sqa * eT / e) / e, dwT = -(c->sqa * eN / e) / e;
+    const double deN = (emax > 0 && eN >= ho[LASR_CUSATIS_H_EPS_NMAX]) ? eNmax / emax : 0.0;
+    const double deT =
+        (emax > 0 && eT > 0 && eT >= ho[LASR_CUSATIS_H_EPS_TMAX]) ? a * eTmax / emax : 0.0;
+    const double uM = eT > 0 ? eM / eT : 0.0, uL = eT > 0 ? eL / eT : 0.0;
+    const double dsT = s * (dlw * dwT + dle * deT);
+    const double ds[3] = {s * (dlw * dwN + dle * deN), dsT * uM, dsT * uL};
     for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++)
             K[3 * i + j] = (i == j ? r * Ad[i] : 0.0) - r * gn[i] * gn[j] + gn[i] * ds[j];

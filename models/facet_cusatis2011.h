@@ -21,6 +21,12 @@
  *               boundary (dτ/dε_N); symmetric in the elastic ranges.  The dependence of
  *               the compressive boundary on the tet volumetric strain ε_V is not part of
  *               the 3×3 (ε_V is not a facet strain).
+ *   HYBRID      CONSISTENT where that is symmetric and positive semi-definite (the elastic
+ *               unloading–reloading range of the fracture branch under the envelope:
+ *               r·diag(1, α, α) + (E0 − r)·ĝĝᵀ, r = σ_eff/ε_eff, ĝ = (ε_N, αε_M, αε_L)/ε_eff),
+ *               SECANT elsewhere (on the boundaries, clamped at zero, in compression).  A
+ *               partly closed crack reloads with E0 along ε_eff, which the secant
+ *               r ≪ E0 underestimates by the ratio of its strain to its stress.
  */
 #ifndef LASR_FACET_CUSATIS2011_H
 #define LASR_FACET_CUSATIS2011_H
@@ -46,7 +52,8 @@ enum {
 
 typedef enum {
     LASR_CUSATIS_TANGENT_SECANT = 0,
-    LASR_CUSATIS_TANGENT_CONSISTENT = 1
+    LASR_CUSATIS_TANGENT_CONSISTENT = 1,
+    LASR_CUSATIS_TANGENT_HYBRID = 2
 } lasr_facet_cusatis_tangent;
 
 typedef struct lasr_facet_cusatis_params {
@@ -81,7 +88,7 @@ int lasr_facet_cusatis_params_init(lasr_facet_cusatis_params *p, const char *set
 /* Set one parameter by its scenario key, value in the key's unit ("material.E0_MPa" and
  * "material.alpha" included).  -1 if the key is not a numeric parameter of this law. */
 int lasr_facet_cusatis_set_num(lasr_facet_cusatis_params *p, const char *key, double v);
-/* ENUM keys: "material.tangent" = secant|consistent.  -1 if unknown key or value. */
+/* ENUM keys: "material.tangent" = secant|consistent|hybrid.  -1 if unknown key or value. */
 int lasr_facet_cusatis_set_choice(lasr_facet_cusatis_params *p, const char *key, const char *v);
 /* The set gives every value, then the n explicit (key, value) overrides apply in order —
  * the rule the scenario layer follows: a key given in the scenario overrides its set.

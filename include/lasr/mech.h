@@ -165,10 +165,12 @@ typedef struct lasr_newton_opts {
     int refactor_every;  /* MODIFIED/BFGS: factorize the law's tangent every k iterations (0 = elastic, kept) */
     double regularization; /* fraction β of the elastic moduli added to the law's tangent when it is factorized */
     int bfgs_memory;     /* BFGS: correction pairs kept */
+    int stall_iter;      /* give up (not converged) when the residual has not halved within
+                            this many iterations (0 = run to max_iter) */
 } lasr_newton_opts;
 
 /* method BFGS, max_iter 200, rtol 1e-8, atol 1e-10 N, etol 1e-16, line_search 4,
- * ls_tol 0.5, refactor_every 20, regularization 0, bfgs_memory 30 (the values measured
+ * ls_tol 0.5, refactor_every 20, regularization 0, bfgs_memory 30, stall_iter 0 (the values measured
  * fastest on the ASR scenes, BENCHMARKS.md, issue 6). */
 void lasr_newton_opts_default(lasr_newton_opts *o);
 

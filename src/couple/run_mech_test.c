@@ -314,6 +314,7 @@ int lasr_run_mech_test(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
         lasr_newton_opts o2 = c.opts;
         o2.refactor_every = c.retry_every;
         o2.max_iter = c.retry_max_iter;
+        o2.stall_iter = 0; /* the retry is there to follow slow convergence to its end */
         if ((rc = lasr_newton_create(ctx, me, &law.law, c.solver, &o2, &nt2)))
             goto done;
     }

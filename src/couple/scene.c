@@ -73,6 +73,7 @@ void lasr_scene_newton_opts(const lasr_scenario *s, lasr_newton_opts *o)
     o->bfgs_memory = (int)lasr_scn_int(s, "solver.newton_bfgs_memory");
     o->max_iter = (int)lasr_scn_int(s, "solver.newton_max_iter");
     o->rtol = lasr_scn_num(s, "solver.newton_rtol");
+    o->stall_iter = (int)lasr_scn_int(s, "solver.newton_stall_iterations");
 }
 
 int lasr_scene_write_provenance(lasr_ctx *ctx, lasr_h5 *h5, const lasr_scenario *s)

@@ -14,6 +14,10 @@
  * or when the energy
  * norm of the correction |Δq_k·R_{k−1}| ≤ etol · |Δq_1·R_0| (the classic energy criterion,
  * which stops iterations whose residual stalls at round-off of large reactions).
+ * Given up (not converged) at max_iter, or with stall_iter > 0 when ‖R‖ has not halved in
+ * stall_iter iterations: through ASR cracking an equilibrium that cycles among facet states
+ * (cracks closing and reopening between iterations) rarely converges later, and a cut
+ * increment is cheaper than the remaining iterations (BENCHMARKS.md).
  * Grounded springs of the boundary conditions (passive restraint) add k (n·u) n to f_int
  * and k n nᵀ to the particle's diagonal block.
  * FULL assembles the law's tangent and refactorizes every iteration; MODIFIED factorizes the
@@ -93,6 +97,7 @@ void lasr_newton_opts_default(lasr_newton_opts *o)
     o->refactor_every = 20;
     o->regularization = 0;
     o->bfgs_memory = 30;
+    o->stall_iter = 0;
 }
 
 /* Does iteration k (0-based) of the current call factorize the law's tangent (rather than
@@ -612,7 +617,9 @@ int lasr_newton_solve(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const d
     double e1 = 0;
     int k = 0;
     int conv = r <= fmax(o->rtol * ref, o->atol);
-    while (!conv && k < o->max_iter) {
+    double r_best = r; /* the residual last halved at iteration k_best */
+    int k_best = 0;
+    while (!conv && k < o->max_iter && !(o->stall_iter > 0 && k - k_best >= o->stall_iter)) {
         const int tan_now = tangent_at(o, k, prev, nt->factor_valid);
         if (tan_now || !nt->factor_valid) {
             if ((st = factorize(ctx, nt, bc, tan_now)))
@@ -647,6 +654,10 @@ int lasr_newton_solve(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const d
             bfgs_update(nt, bc, q);
         ref = fmax(fmax(r0, ffac), fmax(fext, reac));
         conv = r <= fmax(o->rtol * ref, o->atol) || (k > 1 && e <= o->etol * e1);
+        if (r <= 0.5 * r_best) {
+            r_best = r;
+            k_best = k;
+        }
     }
     nt->prev_iters = k;
     nt->st.iterations += k;

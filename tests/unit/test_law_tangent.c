@@ -3,7 +3,10 @@
  * the update σ(ε; committed history) where the update is smooth — elastic ranges of both
  * branches, damaged elastic unloading, the softening boundary while the maxima grow, pore
  * collapse and densification hardening (with β = 0 and β > 0), the friction boundary —
- * and the secant tangent is symmetric and positive semi-definite in every state.
+ * and the secant tangent is symmetric and positive semi-definite in every state; the hybrid
+ * tangent is symmetric positive semi-definite too, equals the consistent one inside the
+ * fracture envelope (elastic unloading–reloading, where it is stiffer than the secant) and
+ * the secant elsewhere.
  * FD step h = 1e-6 × the strain scale: truncation O(h²·σ''') ≈ 1e-12 relative and
  * round-off ≈ 1e-16·σ/h ≈ 1e-10 relative, so 1e-6 relative to max|K| is a safe bound. */
 #include "facet_cusatis2011.h"
@@ -62,8 +65,39 @@ static void history_after(const lasr_facet_cusatis_params *p, const double e[3],
     memcpy(h, ho, sizeof ho);
 }
 
+/* Hybrid tangent of the state: symmetric and positive semi-definite (every principal minor
+ * ≥ 0, to round-off of |K|); equal to the consistent tangent Kc inside the fracture envelope
+ * (inside = 1), to the secant Ks elsewhere. */
+static void hybrid_check(lasr_facet_cusatis_params p, const double e[3], double eV, double ell,
+                         const double *ho, const double *Kc, const double *Ks, int inside)
+{
+    double sig[3], K[9];
+    p.tangent = LASR_CUSATIS_TANGENT_HYBRID;
+    CHECK(eval1(&p, e, eV, ell, ho, sig, K) == 0);
+    const double *want = inside ? Kc : Ks;
+    double kmax = 0, dev = 0;
+    for (int i = 0; i < 9; i++) {
+        kmax = fmax(kmax, fabs(K[i]));
+        dev = fmax(dev, fabs(K[i] - want[i]));
+    }
+    CHECK(dev <= 1e-14 * kmax);
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            CHECK(K[3 * i + j] == K[3 * j + i]);
+    const double tol = 1e-12 * kmax * kmax;
+    for (int i = 0; i < 3; i++) {
+        CHECK(K[4 * i] >= 0);
+        const int j = (i + 1) % 3;
+        CHECK(K[4 * i] * K[4 * j] - K[3 * i + j] * K[3 * i + j] >= -tol);
+    }
+    const double det = K[0] * (K[4] * K[8] - K[5] * K[7]) - K[1] * (K[3] * K[8] - K[5] * K[6]) +
+                       K[2] * (K[3] * K[7] - K[4] * K[6]);
+    CHECK(det >= -1e-12 * kmax * kmax * kmax);
+    printf("%-46s hybrid = %s to %.1e of |K|\n", "", inside ? "consistent" : "secant", dev / kmax);
+}
+
 static void fd_check(const char *what, lasr_facet_cusatis_params p, const double e[3], double eV,
-                     double ell, const double *ho, double scale)
+                     double ell, const double *ho, double scale, int inside)
 {
     double sig[3], K[9], Kfd[9];
     p.tangent = LASR_CUSATIS_TANGENT_CONSISTENT;
@@ -93,15 +127,17 @@ static void fd_check(const char *what, lasr_facet_cusatis_params p, const double
     CHECK(err <= 1e-6 * kmax);
     /* secant tangent: symmetric, positive semi-definite (diagonal in compression; a
      * positive multiple of diag(1, α, α) in tension) */
+    double Ks[9];
     p.tangent = LASR_CUSATIS_TANGENT_SECANT;
-    CHECK(eval1(&p, e, eV, ell, ho, sig, K) == 0);
+    CHECK(eval1(&p, e, eV, ell, ho, sig, Ks) == 0);
     for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++) {
-            CHECK(K[3 * i + j] == K[3 * j + i]);
+            CHECK(Ks[3 * i + j] == Ks[3 * j + i]);
             if (i != j)
-                CHECK(K[3 * i + j] == 0);
+                CHECK(Ks[3 * i + j] == 0);
         }
-    CHECK(K[0] >= 0 && K[4] >= 0 && K[8] >= 0);
+    CHECK(Ks[0] >= 0 && Ks[4] >= 0 && Ks[8] >= 0);
+    hybrid_check(p, e, eV, ell, ho, K, Ks, inside);
 }
 
 int main(void)
@@ -114,63 +150,76 @@ int main(void)
 
     /* elastic ranges from the virgin state (K = diag(E0, αE0, αE0) there) */
     const double e1[3] = {0.3 * et, 0.2 * et, -0.1 * et};
-    fd_check("elastic tension", p, e1, 0, ell, h0, et);
+    fd_check("elastic tension", p, e1, 0, ell, h0, et, 1);
     const double e2[3] = {-0.5 * ec0, 0.3 * et, 0.2 * et};
-    fd_check("elastic compression", p, e2, -0.2 * ec0, ell, h0, et);
+    fd_check("elastic compression", p, e2, -0.2 * ec0, ell, h0, et, 0);
 
     /* damaged, then elastic unloading in the effective variables (symmetric, not E0·A) */
     const double ed[3] = {4 * et, 1 * et, 0.5 * et};
     history_after(&p, ed, 0, ell, 400, h);
     const double e3[3] = {3.85 * et, 0.95 * et, 0.48 * et}; /* 4 % below: σ_eff > 0 */
-    fd_check("damaged elastic unloading", p, e3, 0, ell, h, et);
+    fd_check("damaged elastic unloading", p, e3, 0, ell, h, et, 1);
+    {
+        /* there the secant r·diag(1, α, α) is far softer than the reloading stiffness */
+        double sig[3], Ks[9], Kh[9];
+        lasr_facet_cusatis_params q = p;
+        q.tangent = LASR_CUSATIS_TANGENT_SECANT;
+        eval1(&q, e3, 0, ell, h, sig, Ks);
+        q.tangent = LASR_CUSATIS_TANGENT_HYBRID;
+        eval1(&q, e3, 0, ell, h, sig, Kh);
+        printf("damaged elastic unloading: K_NN secant %.4g, hybrid %.4g MPa\n", Ks[0], Kh[0]);
+        CHECK(Kh[0] > 2 * Ks[0]);
+    }
 
     /* softening boundary, both maxima growing: ε beyond the committed maxima by ≫ h */
     const double e4[3] = {4.2 * et, 1.1 * et, 0.55 * et};
-    fd_check("softening boundary (mixed mode)", p, e4, 0, ell, h, et);
+    fd_check("softening boundary (mixed mode)", p, e4, 0, ell, h, et, 0);
     /* softening, pure-tension-like direction with small shear */
     const double ed2[3] = {2 * et, 0.01 * et, 0};
     history_after(&p, ed2, 0, ell, 400, h);
     const double e5[3] = {2.2 * et, 0.011 * et, 0.0005 * et};
-    fd_check("softening boundary (near pure tension)", p, e5, 0, ell, h, et);
+    fd_check("softening boundary (near pure tension)", p, e5, 0, ell, h, et, 0);
     /* softening with the shear max frozen (ε_T below its committed max) */
     const double ed3[3] = {2 * et, 2 * et, 0};
     history_after(&p, ed3, 0, ell, 400, h);
     const double e6[3] = {2.4 * et, 1.5 * et, 0.2 * et};
-    fd_check("softening boundary (eps_T below its max)", p, e6, 0, ell, h, et);
+    fd_check("softening boundary (eps_T below its max)", p, e6, 0, ell, h, et, 0);
 
     /* pore collapse: compressed with ε_V = ε_N beyond ε_c0 (hardening H_c0), loading */
     const double ec[3] = {-1.5 * ec0, 0, 0};
     history_after(&p, ec, -1.5 * ec0, ell, 300, h);
     const double e7[3] = {-1.6 * ec0, 0, 0};
-    fd_check("pore collapse, eps_V = eps_N (beta = 0)", p, e7, -1.6 * ec0, ell, h, ec0);
+    fd_check("pore collapse, eps_V = eps_N (beta = 0)", p, e7, -1.6 * ec0, ell, h, ec0, 0);
     /* deviatoric part (ε_D ≠ 0 → r_DV > κ_c1 changes H_c) and β > 0 */
     lasr_facet_cusatis_params pb = p;
     pb.beta = 0.3;
     const double ecb[3] = {-2.5 * ec0, 0, 0};
     history_after(&pb, ecb, -1.4 * ec0, ell, 300, h);
     const double e8[3] = {-2.6 * ec0, 0, 0};
-    fd_check("pore collapse, deviatoric, beta = 0.3", pb, e8, -1.4 * ec0, ell, h, ec0);
+    fd_check("pore collapse, deviatoric, beta = 0.3", pb, e8, -1.4 * ec0, ell, h, ec0, 0);
     /* densification (−ε_DV > ε_c1 = κ_c0 ε_c0) */
     const double ecd[3] = {-4.5 * ec0, 0, 0};
     history_after(&pb, ecd, -4.6 * ec0, ell, 600, h);
     const double e9[3] = {-4.6 * ec0, 0, 0};
-    fd_check("densification, beta = 0.3", pb, e9, -4.6 * ec0, ell, h, ec0);
+    fd_check("densification, beta = 0.3", pb, e9, -4.6 * ec0, ell, h, ec0, 0);
 
     /* friction boundary under compression (σ_N elastic, τ sliding, dτ/dε_N ≠ 0) */
     const double ef[3] = {-0.3 * ec0, 60 * et, 30 * et}; /* |τ_tr| ≈ 2.3 σ_bs */
     history_after(&p, ef, 0, ell, 400, h);
     const double e10[3] = {-0.31 * ec0, 63 * et, 32 * et};
-    fd_check("friction boundary", p, e10, 0, ell, h, et);
+    fd_check("friction boundary", p, e10, 0, ell, h, et, 0);
     /* friction boundary with σ_N on the pore-collapse boundary too */
     const double eg[3] = {-1.5 * ec0, 150 * et, 25 * et};
     history_after(&pb, eg, -1.5 * ec0, ell, 400, h);
     const double e11[3] = {-1.55 * ec0, 155 * et, 27 * et};
-    fd_check("friction + pore collapse (beta = 0.3)", pb, e11, -1.5 * ec0, ell, h, et);
+    fd_check("friction + pore collapse (beta = 0.3)", pb, e11, -1.5 * ec0, ell, h, et, 0);
 
-    /* the virgin elastic tangents are exactly diag(E0, αE0, αE0) in both kinds */
-    for (int kind = 0; kind < 2; kind++) {
+    /* the virgin elastic tangents are exactly diag(E0, αE0, αE0) in every kind */
+    const lasr_facet_cusatis_tangent kinds[3] = {LASR_CUSATIS_TANGENT_SECANT, LASR_CUSATIS_TANGENT_CONSISTENT,
+                                                 LASR_CUSATIS_TANGENT_HYBRID};
+    for (int kind = 0; kind < 3; kind++) {
         double sig[3], K[9];
-        p.tangent = kind ? LASR_CUSATIS_TANGENT_CONSISTENT : LASR_CUSATIS_TANGENT_SECANT;
+        p.tangent = kinds[kind];
         const double ee[3] = {0.2 * et, 0.1 * et, 0.05 * et};
         eval1(&p, ee, 0, ell, h0, sig, K);
         CHECK_CLOSE(K[0], p.E0, 1e-13, 0);
