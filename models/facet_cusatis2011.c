@@ -80,16 +80,16 @@ typedef struct {
 static const named_set sets[] = {
     /* Part II §3 (the pre-processor's default, ldpm.md §6) */
     {"part2", {43748, 0.25, 4.03, 120, 2.7, 0.2, 0, 150, 0.4, 0.1, 2, 1, 5, 0.1, 0.2, 0, 600, 1, 0,
-               0.99, LASR_CUSATIS_TANGENT_SECANT}},
+               0.99, LASR_CUSATIS_TANGENT_HYBRID}},
     /* Part II §4 */
     {"part2_sec4", {46260, 0.25, 3.04, 100, 5.75, 0.2, 0, 35, 0.1, 0.1, 4, 1, 5, 0.1, 0.05, 0, 600,
-                    1, 0, 0.99, LASR_CUSATIS_TANGENT_SECANT}},
+                    1, 0, 0.99, LASR_CUSATIS_TANGENT_HYBRID}},
     /* Part II §5.1 */
     {"part2_sec51", {38636, 0.25, 4.16, 100, 2.7, 0.2, 0, 120, 0.67, 0.1, 3.8, 1.2, 5, 0.1, 0.4, 0,
-                     600, 1.81, 0, 0.99, LASR_CUSATIS_TANGENT_SECANT}},
+                     600, 1.81, 0, 0.99, LASR_CUSATIS_TANGENT_HYBRID}},
     /* Chrono unit tests, jax-ldpm benchmarks, the 2026 comparison (the seed's E_N) */
     {"benchmark", {60273, 0.25, 3.44, 500, 2.6, 0.4, 0, 150, 0.4, 0.1, 4, 1, 5, 0.1, 0.4, 0, 600, 1,
-                   0, 0.99, LASR_CUSATIS_TANGENT_SECANT}},
+                   0, 0.99, LASR_CUSATIS_TANGENT_HYBRID}},
 };
 #define N_SETS (sizeof sets / sizeof sets[0])
 
@@ -138,7 +138,7 @@ const lasr_key_def lasr_keys_facet_cusatis2011[] = {
      LASR_KEY_MIN_EXCLUSIVE | LASR_KEY_MAX_EXCLUSIVE, "-", NULL,
      "long-facet guard threshold chi: facets with length >= chi l_t keep G_t by a lower "
      "strength (default 0.99)"},
-    {"material.tangent", LASR_T_ENUM, "secant", 0, 0, 0, "", "secant|consistent|hybrid",
+    {"material.tangent", LASR_T_ENUM, "hybrid", 0, 0, 0, "", "secant|consistent|hybrid",
      "matrix the facet law hands to the Newton driver: secant (symmetric), consistent "
      "(exact derivative of the update, not symmetric on the boundaries) or hybrid (consistent "
      "inside the fracture envelope, where a partly closed crack reloads with E0; secant on the "

@@ -214,6 +214,9 @@ int lasr_newton_set_viscosity(lasr_ctx *ctx, lasr_newton *nt, double c, const do
 /* ‖force of the viscous stresses‖ on the free DOFs after the last call if it converged with
  * viscosity on (its static residual: how far the state is from a static equilibrium), else 0. */
 double lasr_newton_viscous_force(const lasr_newton *nt);
+/* Change opts.stall_iter of later calls (0 = run to max_iter): the coupled runner gives up
+ * stalled equilibria early only while it can still cut the increment. */
+void lasr_newton_set_stall(lasr_newton *nt, int stall_iter);
 /* Accept the last solution: trial history becomes the committed history. */
 void lasr_newton_commit(lasr_newton *nt);
 /* Tractions of the last evaluation (comp 0 N, 1 M, 2 L) [n_facets], MPa. */

@@ -94,6 +94,7 @@ typedef struct coupled {
     lasr_scene_law law;
     double crack_w;         /* output.crack_opening_mm: a facet opened wider is cracked */
     double rtol;            /* solver.newton_rtol (for the failure message) */
+    int stall_iter;         /* solver.newton_stall_iterations, applied while the increment can still be cut */
     double *w_mag;          /* [n_facets] crack opening magnitude (ldpm only) */
     lasr_newton *nt;
     lasr_bc *bc;
@@ -278,6 +279,7 @@ static int setup_mechanics(lasr_ctx *ctx, const lasr_scenario *s, coupled *c)
     lasr_newton_opts o;
     lasr_scene_newton_opts(s, &o);
     c->rtol = o.rtol;
+    c->stall_iter = o.stall_iter;
     c->eta = c->law.inelastic ? lasr_scn_num(s, "solver.viscous_time_days") : 0.0;
     int kind = lasr_linsolve_kind_parse(lasr_scn_str(s, "solver.linear"));
     rc = lasr_newton_create(ctx, c->me, &c->law.law, (lasr_linsolve_kind)kind, &o, &c->nt);
@@ -394,6 +396,10 @@ static int equilibrate(lasr_ctx *ctx, coupled *c, int max_sub, double t, double 
             if (rc)
                 return rc;
         }
+        /* Giving up a stalled equilibrium early pays only where a cut is left to try; at the
+         * floor and with the viscous stress every iteration up to newton_max_iter counts. */
+        const int can_cut = h * 0.5 >= h_floor * (1.0 - 1e-12);
+        lasr_newton_set_stall(c->nt, can_cut && level == 0 ? c->stall_iter : 0);
         lasr_newton_outcome out;
         rc = solve_equilibrium(ctx, c, c->eps0_try, &out);
         /* A singular or indefinite matrix (cracked facets, a lost platen) is a failed
@@ -421,7 +427,7 @@ static int equilibrate(lasr_ctx *ctx, coupled *c, int max_sub, double t, double 
         }
         lasr_error_clear(ctx);
         memcpy(c->q, c->q_last, (size_t)ndof * sizeof(double));
-        const int at_floor = h * 0.5 < h_floor * (1.0 - 1e-12);
+        const int at_floor = !can_cut;
         if (at_floor && may_visc && level < VISC_LEVELS) {
             level++;
             continue;

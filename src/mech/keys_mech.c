@@ -39,10 +39,11 @@ const lasr_key_def lasr_keys_mech[] = {
      "bfgs: correction pairs kept (limited memory)"},
     {"solver.newton_max_iter", LASR_T_INT, "200", 1, 100000, 0, "-", NULL,
      "Newton iterations (linear solves) per equilibrium"},
-    {"solver.newton_stall_iterations", LASR_T_INT, "30", 0, 100000, 0, "-", NULL,
-     "an equilibrium whose residual has not halved within this many iterations is given up "
-     "(the increment is then cut, as after newton_max_iter) instead of cycling on to "
-     "newton_max_iter (0 = never)"},
+    {"solver.newton_stall_iterations", LASR_T_INT, "60", 0, 100000, 0, "-", NULL,
+     "coupled runs: an equilibrium whose residual has not halved within this many iterations "
+     "is given up and its eigenstrain increment cut, as after newton_max_iter (not at the "
+     "smallest sub-increment, coupling.max_substeps, nor with the viscous stress; mechanical "
+     "test scenes: always; 0 = never)"},
     {"solver.newton_rtol", LASR_T_DOUBLE, "1e-8", 1e-15, 1e-1, 0, "-", NULL,
      "Newton residual tolerance relative to the force scale (loads or reactions)"},
     {"solver.viscous_time_days", LASR_T_DOUBLE, "1e-3", 0, 1, 0, "d", NULL,

@@ -717,6 +717,7 @@ void lasr_newton_forget(lasr_newton *nt)
 void lasr_newton_set_stats(lasr_newton *nt, const lasr_newton_stats *st) { nt->st = *st; }
 
 double lasr_newton_viscous_force(const lasr_newton *nt) { return nt->visc_force; }
+void lasr_newton_set_stall(lasr_newton *nt, int stall_iter) { nt->o.stall_iter = stall_iter > 0 ? stall_iter : 0; }
 
 int lasr_newton_set_viscosity(lasr_ctx *ctx, lasr_newton *nt, double c, const double *q_ref,
                               const double *eps0_ref)
