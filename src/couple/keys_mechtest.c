@@ -31,8 +31,8 @@ const lasr_key_def lasr_keys_mechtest[] = {
      "normally with test.end_reason instability; false: exit code 3"},
     {"test.retry_refactor_every", LASR_T_INT, "0", 0, 100000, 0, "-", NULL,
      "a failed equilibrium is solved again, before it counts, from the same start by a second Newton "
-     "driver that factorizes the facet-law secant every this many iterations (1 = every iteration; "
-     "the solver.newton_* driver's BFGS can stall where equilibria exist, e.g. the compression cube "
+     "driver that factorizes the facet-law tangent (material.tangent) every this many iterations "
+     "(1 = every iteration; the solver.newton_* driver's BFGS can stall where equilibria exist, e.g. the compression cube "
      "near -8.4e-4); 0 = no retry"},
     {"test.retry_max_iter", LASR_T_INT, "400", 1, 100000, 0, "-", NULL,
      "iterations per equilibrium of the retry driver (test.retry_refactor_every)"},

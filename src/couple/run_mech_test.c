@@ -19,9 +19,9 @@
  * from the last converged state with h/2, down to test.max_cuts halvings; after a success
  * h doubles back toward the nominal value.  Retry (test.retry_refactor_every = k > 0): before
  * a failed equilibrium counts, it is solved again from the same start point and committed
- * state by a second driver that factorizes the law's secant every k iterations (with
- * test.retry_max_iter iterations); the first driver's BFGS, refreshing its secant every 20
- * iterations, stalls on the compression cube at ε ≈ −8.4e-4 (residual 8–40 N after 200
+ * state by a second driver that factorizes the law's tangent (material.tangent) every k
+ * iterations (with test.retry_max_iter iterations); the first driver's BFGS, refreshing that
+ * tangent every 20 iterations, stalls on the compression cube at ε ≈ −8.4e-4 (residual 8–40 N after 200
  * iterations, where the tolerance is 1e-4 N) although equilibria exist there: with the
  * retry the same path goes on to its peak (BENCHMARKS.md).  The cheap driver stays first
  * because it converges on most steps at a fraction of the cost (one factorization per ~18

@@ -1,6 +1,6 @@
 """test_ldpm_coupled.py — coupled ASR with the cracking law (physics.mechanics: ldpm) through
-the equilibrium solver of issue 6 (BFGS on the secant matrix factorized at each equilibrium
-and every 20 iterations, line search, continuation in the eigenstrain increment).
+the equilibrium solver of issue 6 (BFGS on the law's hybrid tangent factorized at each
+equilibrium and every 20 iterations, line search, continuation in the eigenstrain increment).
 
 1. The small coupled scene (tests/regress/data/coupled_small.yaml, 361 particles) with
    the Cusatis 2011 law runs past the onset of cracking (about day 105) to day 135 and
