@@ -21,8 +21,8 @@
  * a failed equilibrium counts, it is solved again from the same start point and committed
  * state by a second driver that factorizes the law's tangent (material.tangent) every k
  * iterations (with test.retry_max_iter iterations); the first driver's BFGS, refreshing that
- * tangent every 20 iterations, stalls on the compression cube at ε ≈ −8.4e-4 (residual 8–40 N after 200
- * iterations, where the tolerance is 1e-4 N) although equilibria exist there: with the
+ * tangent every 20 iterations, stalls on the compression cube at ε ≈ −8.4e-4 (residual
+ * 8–40 N after 200 iterations, where the tolerance is 1e-4 N) although equilibria exist there: with the
  * retry the same path goes on to its peak (BENCHMARKS.md).  The cheap driver stays first
  * because it converges on most steps at a fraction of the cost (one factorization per ~18
  * iterations).  Failing at the smallest step ends the test
