@@ -8,6 +8,8 @@
  *  - pressure resultant = p · face area; platen reactions balance;
  *  - a nonlinear test law: modified Newton stops with outcome NOT_CONVERGED (status 0) at a
  *    small iteration limit and converges with a larger one; full Newton needs fewer;
+ *  - the stall rule (opts.stall_iter) stops exactly where the residual history of the same
+ *    iterations says it must;
  *  - a singular stiffness is LASR_ERR_NUMERIC, never NaN. */
 #include "facet_elastic.h"
 #include "lasr/mech.h"
@@ -193,6 +195,98 @@ static void pressure(lasr_ctx *ctx, const lasr_mesh *m, const lasr_mech *me, las
     lasr_bc_destroy(&bc);
 }
 
+/* opts.stall_iter = S gives up at the first iteration k with k − k_best ≥ S, k_best the last
+ * iteration whose residual was at most half the best before it (0 = the start): predicted
+ * from the residual history of the same modified-Newton iterations (calls with max_iter =
+ * 1, 2, … from the same start retrace them), then run. */
+/* ‖R‖ on the free DOFs of the start point of a solve: prescribed values, zero elsewhere. */
+static double start_residual(const lasr_mesh *m, const lasr_mech *me, const lasr_facet_law *law,
+                             const lasr_bc *bc)
+{
+    const int64_t nd = lasr_mech_ndof(me), nf = m->n_facets;
+    double *q = calloc((size_t)nd, sizeof(double)), *f = calloc((size_t)nd, sizeof(double));
+    double *w = calloc((size_t)(6 * nf), sizeof(double));
+    for (int64_t d = 0; d < nd; d++)
+        if (lasr_bc_is_fixed(bc, d))
+            q[d] = lasr_bc_value(bc, d);
+    lasr_mech_strains(me, q, w, w + nf, w + 2 * nf);
+    lasr_facet_batch b = {.n = nf, .eps_N = w, .eps_M = w + nf, .eps_L = w + 2 * nf,
+                          .sig_N = w + 3 * nf, .sig_M = w + 4 * nf, .sig_L = w + 5 * nf};
+    CHECK(law->ops->eval(law->params, &b) == 0);
+    lasr_mech_internal_force(me, b.sig_N, b.sig_M, b.sig_L, f);
+    double r2 = 0;
+    for (int64_t d = 0; d < nd; d++)
+        if (!lasr_bc_is_fixed(bc, d))
+            r2 += (lasr_bc_force(bc)[d] - f[d]) * (lasr_bc_force(bc)[d] - f[d]);
+    free(q);
+    free(f);
+    free(w);
+    return sqrt(r2);
+}
+
+static void stall_rule(lasr_ctx *ctx, const lasr_mesh *m, const lasr_mech *me, const lasr_bc *bc)
+{
+    const int64_t nd = lasr_mech_ndof(me);
+    /* strongly stiffening (tangent up to 4 E0 at the imposed strain): on the kept elastic
+     * matrix the iterations converge slowly, and not monotonically */
+    cubic_params P = {43748, 0.25, 1e6, 0};
+    const lasr_facet_law law_s = {&cubic_ops, &P}, *law = &law_s;
+    int n_conv = 0;
+    double *q = calloc((size_t)nd, sizeof(double)), r[64];
+    lasr_newton_opts o;
+    lasr_newton_opts_default(&o);
+    o.method = LASR_NEWTON_MODIFIED;
+    o.refactor_every = 0;
+    r[0] = start_residual(m, me, law, bc);
+    for (int j = 1; j < 64; j++) {
+        lasr_newton *nt = NULL;
+        o.max_iter = j;
+        CHECK(lasr_newton_create(ctx, me, law, LASR_LINSOLVE_CHOLMOD, &o, &nt) == 0);
+        memset(q, 0, (size_t)nd * sizeof(double));
+        lasr_newton_outcome out;
+        CHECK(lasr_newton_solve(ctx, nt, bc, NULL, q, &out) == 0);
+        const lasr_newton_stats *st = lasr_newton_get_stats(nt);
+        r[j] = st->last_residual;
+        lasr_newton_destroy(&nt);
+        if (out == LASR_NEWTON_CONVERGED) {
+            n_conv = j;
+            break;
+        }
+    }
+    CHECK(n_conv > 0);
+    int checked_stop = 0;
+    for (int S = 1; S <= 3; S++) {
+        int k_best = 0, stop = n_conv;
+        double best = r[0];
+        for (int k = 1; k <= n_conv; k++) {
+            if (r[k] <= 0.5 * best) {
+                best = r[k];
+                k_best = k;
+            }
+            if (k < n_conv && k - k_best >= S) {
+                stop = k;
+                break;
+            }
+        }
+        o.max_iter = 60;
+        o.stall_iter = S;
+        lasr_newton *nt = NULL;
+        CHECK(lasr_newton_create(ctx, me, law, LASR_LINSOLVE_CHOLMOD, &o, &nt) == 0);
+        memset(q, 0, (size_t)nd * sizeof(double));
+        lasr_newton_outcome out;
+        CHECK(lasr_newton_solve(ctx, nt, bc, NULL, q, &out) == 0);
+        const int got = lasr_newton_get_stats(nt)->last_iterations;
+        printf("stall_iter %d: predicted stop at iteration %d of %d, got %d (%s)\n", S, stop, n_conv, got,
+               out == LASR_NEWTON_CONVERGED ? "converged" : "given up");
+        CHECK(got == stop);
+        CHECK((out == LASR_NEWTON_CONVERGED) == (stop == n_conv));
+        checked_stop += stop < n_conv;
+        lasr_newton_destroy(&nt);
+    }
+    CHECK(checked_stop > 0); /* the modified iterations converge slowly enough to be given up */
+    free(q);
+}
+
 static void nonlinear(lasr_ctx *ctx, const lasr_mesh *m, const lasr_mech *me)
 {
     const int64_t nd = lasr_mech_ndof(me);
@@ -229,6 +323,7 @@ static void nonlinear(lasr_ctx *ctx, const lasr_mesh *m, const lasr_mech *me)
         lasr_newton_destroy(&nt);
     }
     printf("cubic law: modified Newton %d iterations, full Newton %d\n", iters[0], iters[1]);
+    stall_rule(ctx, m, me, bc);
     CHECK(iters[1] < iters[0] && iters[1] <= 6 && iters[0] > 2);
     double dmax = 0, qmax = 0;
     for (int64_t d = 0; d < nd; d++) {
