@@ -113,6 +113,7 @@ typedef struct coupled {
     int n_rows, cap_rows;
     int64_t steps, substeps;
     double eta;                /* solver.viscous_time_days for the cracking law, else 0 */
+    int visc_first;            /* solver.viscous_retry first: viscous before any cut, not only at the floor */
     double *eps0_ref;          /* [n_facets] eigenstrain of the last committed sub-state */
     int64_t viscous_eq;        /* equilibria solved with the viscous stress */
     double visc_max;           /* largest η_eff/Δt used */
@@ -281,6 +282,7 @@ static int setup_mechanics(lasr_ctx *ctx, const lasr_scenario *s, coupled *c)
     c->rtol = o.rtol;
     c->stall_iter = o.stall_iter;
     c->eta = c->law.inelastic ? lasr_scn_num(s, "solver.viscous_time_days") : 0.0;
+    c->visc_first = strcmp(lasr_scn_str(s, "solver.viscous_retry"), "first") == 0;
     int kind = lasr_linsolve_kind_parse(lasr_scn_str(s, "solver.linear"));
     rc = lasr_newton_create(ctx, c->me, &c->law.law, (lasr_linsolve_kind)kind, &o, &c->nt);
     if (rc)
@@ -364,7 +366,10 @@ static double update_eigenstrain(coupled *c)
  * against the months of the gel), and the count of such equilibria and the largest η/Δt
  * are reported (summary.json stats; counted from the start or the restart of the run).
  * Sticky: once a step needed it, later steps start with it, up to the next
- * synchronisation point (c->visc_sticky, cleared there, so a restart repeats the run). */
+ * synchronisation point (c->visc_sticky, cleared there, so a restart repeats the run).
+ * solver.viscous_retry first: the first failed static attempt of a step is retried with
+ * the viscous stress at the same h (then cut as usual, staying viscous): 3–5× faster in
+ * heavy cracking, at a measured cost of about 2e-4 in the expansion (BENCHMARKS.md). */
 #define VISC_LEVELS 4
 static int equilibrate(lasr_ctx *ctx, coupled *c, int max_sub, double t, double dt, int *used)
 {
@@ -428,7 +433,7 @@ static int equilibrate(lasr_ctx *ctx, coupled *c, int max_sub, double t, double 
         lasr_error_clear(ctx);
         memcpy(c->q, c->q_last, (size_t)ndof * sizeof(double));
         const int at_floor = !can_cut;
-        if (at_floor && may_visc && level < VISC_LEVELS) {
+        if (may_visc && level < VISC_LEVELS && (at_floor || (c->visc_first && level == 0))) {
             level++;
             continue;
         }

@@ -52,6 +52,11 @@ const lasr_key_def lasr_keys_mech[] = {
      "eta E (mechanical strain rate), eta this time (raised 4x per failed try, at most 64x): "
      "a snap-through of cracking facets then follows a rate-dependent path instead of ending "
      "the run (0 = off: exit 3); counted in summary.json stats.viscous_equilibria"},
+    {"solver.viscous_retry", LASR_T_ENUM, "floor", 0, 0, 0, "", "floor|first",
+     "when the viscous stress of solver.viscous_time_days is tried: floor (only when the "
+     "static equilibrium fails at the smallest sub-increment) or first (at the first failed "
+     "static attempt of a step, before the increment is cut: faster through heavy cracking, "
+     "more states viscous; summary.json stats.viscous_equilibria, stats.max_viscous_force_ratio)"},
     {"solver.linear", LASR_T_ENUM, "auto", 0, 0, 0, "", "klu|cholmod|auto",
      "sparse direct solver of the mechanics"},
     {NULL, 0, NULL, 0, 0, 0, NULL, NULL, NULL},
