@@ -368,8 +368,9 @@ static double update_eigenstrain(coupled *c)
  * Sticky: once a step needed it, later steps start with it, up to the next
  * synchronisation point (c->visc_sticky, cleared there, so a restart repeats the run).
  * solver.viscous_retry first: the first failed static attempt of a step is retried with
- * the viscous stress at the same h (then cut as usual, staying viscous): 3–5× faster in
- * heavy cracking, at a measured cost of about 2e-4 in the expansion (BENCHMARKS.md). */
+ * the viscous stress at the same h (then cut as usual, staying viscous): measured 1.35×
+ * faster through heavy cracking in a continuous run (5× from a checkpoint), at about 2e-4 in
+ * the expansion (BENCHMARKS.md). */
 #define VISC_LEVELS 4
 static int equilibrate(lasr_ctx *ctx, coupled *c, int max_sub, double t, double dt, int *used)
 {
