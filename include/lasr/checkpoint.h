@@ -19,6 +19,9 @@
  *                             history[c n_facets + f] (the stride-n_facets layout of
  *                             facet_law.h); NULL when the law keeps none (elastic)
  *   eps0     [n_facets]       normal eigenstrain of that equilibrium (gel + imposed)
+ *   velocity, momentum [6 n_particles] the pseudo-dynamic driver's committed velocity
+ *                             (displacement per pseudo step) and momentum P v, same layout as q
+ *                             (only when dynamic = 1; zero otherwise)
  *   chem_state [n_aggregates n_chem_state] CVODE state, aggregate after aggregate (chem.h)
  *   rows     [n_rows n_cols]  the series rows so far (the columns of series.csv with the
  *                             cracked_facet_fraction column always present, 0 for the
@@ -50,6 +53,11 @@ typedef struct lasr_checkpoint {
     double *q, *history, *eps0;
     double eps_ref[3];        /* specimen strain of the loaded state at t = 0 (axial, lateral, vol) */
     lasr_newton_stats newton_stats;
+    /* pseudo-dynamic equilibrium (solver.equilibrium other than static; else dynamic = 0):
+     * the committed velocity and momentum [6 n_particles] and the slowest-mode estimate */
+    int dynamic;
+    double *velocity, *momentum;
+    double slowest_mode;
     /* chemistry */
     int64_t n_aggregates;
     int n_chem_state;

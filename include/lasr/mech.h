@@ -153,6 +153,20 @@ double lasr_mech_end_face_area(const lasr_mesh *m);
  * 1979, Int. J. Numer. Meth. Eng. 14:1613). */
 typedef enum { LASR_NEWTON_FULL = 0, LASR_NEWTON_MODIFIED = 1, LASR_NEWTON_BFGS = 2 } lasr_newton_method;
 
+/* The equilibrium path (solver.equilibrium; pseudo_dynamic.c).  STATIC: Newton (method) on
+ * the static problem from the committed history.  The two pseudo-dynamic paths integrate
+ * P q̈ + C q̇ = f_ext − f_int(q) in a pseudo-time τ (one facet-law batch per step, no line
+ * search, no refactorization) until the state is static again: DYNAMIC_RELAXATION with
+ * lumped fictitious masses P = diag(Σ_j |K0_ij|) (explicit central differences, no
+ * linear solve), STIFFNESS_RELAXATION with the mass matrix P = K0, the elastic stiffness
+ * (one solve with its kept factorization per step: every elastic mode then has the same
+ * pseudo-frequency, so the ramp and the damping are set by the cracked ones only). */
+typedef enum {
+    LASR_EQ_STATIC = 0,
+    LASR_EQ_DYNAMIC_RELAXATION = 1,
+    LASR_EQ_STIFFNESS_RELAXATION = 2
+} lasr_equilibrium_kind;
+
 typedef struct lasr_newton_opts {
     lasr_newton_method method;
     int max_iter;   /* iterations (linear solves) per call */
@@ -167,11 +181,20 @@ typedef struct lasr_newton_opts {
     int bfgs_memory;     /* BFGS: correction pairs kept */
     int stall_iter;      /* give up (not converged) when the residual has not halved within
                             this many iterations (0 = run to max_iter) */
+    /* Pseudo-dynamic paths (issue 14). */
+    lasr_equilibrium_kind equilibrium;
+    double dyn_ramp_periods; /* the increment of the eigenstrains and prescribed DOFs is ramped
+                                over this many periods of the slowest mode (0 = at once) */
+    int dyn_max_steps;       /* pseudo steps per call before it is given up */
+    double dyn_rtol;         /* converged: ‖R‖ and ‖P v‖ ≤ dyn_rtol · force scale */
+    int dyn_path;            /* 1: the facet history follows the pseudo-time path (committed
+                                every step); 0: every step starts from the committed history */
 } lasr_newton_opts;
 
 /* method BFGS, max_iter 200, rtol 1e-8, atol 1e-10 N, etol 1e-16, line_search 4,
  * ls_tol 0.5, refactor_every 20, regularization 0, bfgs_memory 30, stall_iter 0 (the values measured
- * fastest on the ASR scenes, BENCHMARKS.md, issue 6). */
+ * fastest on the ASR scenes, BENCHMARKS.md, issue 6); equilibrium STATIC, dyn_ramp_periods 1,
+ * dyn_max_steps 3000, dyn_rtol 1e-6, dyn_path 1. */
 void lasr_newton_opts_default(lasr_newton_opts *o);
 
 /* The outcome of a call, separate from errors (status). */
@@ -188,6 +211,11 @@ typedef struct lasr_newton_stats {
     int64_t evaluations;      /* facet-law batches (residual evaluations), line search included */
     int64_t line_searches;    /* iterations whose step length was not 1 */
     int64_t bfgs_updates, bfgs_skipped; /* pairs stored / rejected for non-positive curvature */
+    /* Pseudo-dynamic paths: quality of the accepted (converged) states. */
+    double last_ke_ratio;     /* kinetic / strain energy of the last converged call */
+    double max_ke_ratio;      /* largest of those */
+    double last_static_ratio; /* ‖R‖ / force scale of the last converged state */
+    double max_static_ratio;  /* largest of those */
 } lasr_newton_stats;
 
 typedef struct lasr_newton lasr_newton;
@@ -242,5 +270,17 @@ const double *lasr_newton_history(const lasr_newton *nt);
 void lasr_newton_set_history(lasr_newton *nt, const double *h);
 void lasr_newton_forget(lasr_newton *nt);
 void lasr_newton_set_stats(lasr_newton *nt, const lasr_newton_stats *st);
+/* The pseudo-dynamic state a checkpoint keeps (NULL / 0 on the static path): the committed
+ * velocity and momentum [ndof] and the estimate of the slowest mode. */
+const double *lasr_newton_velocity(const lasr_newton *nt);
+const double *lasr_newton_momentum(const lasr_newton *nt);
+double lasr_newton_slowest_mode(const lasr_newton *nt);
+/* Restore it (no effect on the static path); vel, mom may be NULL (at rest). */
+void lasr_newton_set_dynamic_state(lasr_newton *nt, const double *vel, const double *mom, double lam);
+/* The eigenstrain [n_facets] of the committed state (NULL = 0), where the pseudo-dynamic
+ * ramp of the next call starts; the static path ignores it.  Commit sets it to the last
+ * call's eigenstrain; a run restarted from a checkpoint, or a test started from a saved
+ * state, sets it here. */
+void lasr_newton_set_committed_eigenstrain(lasr_newton *nt, const double *eps0);
 
 #endif

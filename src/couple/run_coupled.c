@@ -281,7 +281,8 @@ static int setup_mechanics(lasr_ctx *ctx, const lasr_scenario *s, coupled *c)
     lasr_scene_newton_opts(s, &o);
     c->rtol = o.rtol;
     c->stall_iter = o.stall_iter;
-    c->eta = c->law.inelastic ? lasr_scn_num(s, "solver.viscous_time_days") : 0.0;
+    /* the pseudo-dynamic paths cross snap-throughs by inertia: no viscous fallback */
+    c->eta = c->law.inelastic && o.equilibrium == LASR_EQ_STATIC ? lasr_scn_num(s, "solver.viscous_time_days") : 0.0;
     c->visc_first = strcmp(lasr_scn_str(s, "solver.viscous_retry"), "first") == 0;
     int kind = lasr_linsolve_kind_parse(lasr_scn_str(s, "solver.linear"));
     rc = lasr_newton_create(ctx, c->me, &c->law.law, (lasr_linsolve_kind)kind, &o, &c->nt);
@@ -640,6 +641,12 @@ static int write_checkpoint(lasr_ctx *ctx, const coupled *c, const lasr_scenario
     memcpy(cp->eps0, c->eps0_last, (size_t)m->n_facets * sizeof(double));
     memcpy(cp->eps_ref, c->eps_ref, sizeof c->eps_ref);
     cp->newton_stats = *lasr_newton_get_stats(c->nt);
+    if (lasr_newton_velocity(c->nt)) {
+        cp->dynamic = 1;
+        memcpy(cp->velocity, lasr_newton_velocity(c->nt), (size_t)lasr_mech_ndof(c->me) * sizeof(double));
+        memcpy(cp->momentum, lasr_newton_momentum(c->nt), (size_t)lasr_mech_ndof(c->me) * sizeof(double));
+        cp->slowest_mode = lasr_newton_slowest_mode(c->nt);
+    }
     memcpy(cp->chem_state, lasr_chem_state(c->chem), (size_t)c->sc.n * (size_t)nb * sizeof(double));
     lasr_chem_get_stats(c->chem, &cp->chem_stats);
     cp->dt_days = ls->dt;
@@ -699,6 +706,13 @@ static int restore(lasr_ctx *ctx, coupled *c, const lasr_checkpoint *cp, lasr_cs
     if (cp->n_hist > 0)
         lasr_newton_set_history(c->nt, cp->history);
     lasr_newton_set_stats(c->nt, &cp->newton_stats);
+    /* the pseudo-dynamic ramp starts from the saved eigenstrain; a checkpoint of the static
+     * path (or of an earlier build) restarts the pseudo-dynamics at rest */
+    lasr_newton_set_committed_eigenstrain(c->nt, cp->eps0);
+    if (cp->dynamic)
+        lasr_newton_set_dynamic_state(c->nt, cp->velocity, cp->momentum, cp->slowest_mode);
+    else
+        lasr_newton_set_dynamic_state(c->nt, NULL, NULL, 1.0);
     int rc = lasr_chem_set_state(ctx, c->chem, cp->t_days, cp->chem_state, &cp->chem_stats);
     if (rc)
         return rc;

@@ -74,6 +74,14 @@ void lasr_scene_newton_opts(const lasr_scenario *s, lasr_newton_opts *o)
     o->max_iter = (int)lasr_scn_int(s, "solver.newton_max_iter");
     o->rtol = lasr_scn_num(s, "solver.newton_rtol");
     o->stall_iter = (int)lasr_scn_int(s, "solver.newton_stall_iterations");
+    const char *eq = lasr_scn_str(s, "solver.equilibrium");
+    o->equilibrium = strcmp(eq, "dynamic_relaxation") == 0     ? LASR_EQ_DYNAMIC_RELAXATION
+                   : strcmp(eq, "stiffness_relaxation") == 0 ? LASR_EQ_STIFFNESS_RELAXATION
+                                                              : LASR_EQ_STATIC;
+    o->dyn_ramp_periods = lasr_scn_num(s, "solver.dynamic_ramp_periods");
+    o->dyn_max_steps = (int)lasr_scn_int(s, "solver.dynamic_max_steps");
+    o->dyn_rtol = lasr_scn_num(s, "solver.dynamic_rtol");
+    o->dyn_path = strcmp(lasr_scn_str(s, "solver.dynamic_history"), "path") == 0;
 }
 
 int lasr_scene_write_provenance(lasr_ctx *ctx, lasr_h5 *h5, const lasr_scenario *s)

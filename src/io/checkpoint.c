@@ -11,7 +11,10 @@
  * /mech/newton_values [6] (last_residual, last_reference, max_residual, t_assembly,
  * t_factor, t_solve), /chem/state [n_aggregates, n_chem_state], /chem/stats [8] (nst, nfe,
  * nni, ncfn, netf, nsetups, njev, nreinit), /series/rows [n_rows, n_cols],
- * /output/field_t [n_field_steps].  Doubles are stored as IEEE binary64, so a restored
+ * /output/field_t [n_field_steps]; with a pseudo-dynamic equilibrium (cp->dynamic)
+ * /mech/velocity and /mech/momentum [n_particles, 6] and the root attribute slowest_mode;
+ * /mech/newton_quality [4] (last and largest kinetic/strain energy ratio, last and largest
+ * static residual ratio; absent in files of earlier builds: read as 0).  Doubles are stored as IEEE binary64, so a restored
  * state is bit-identical to the saved one.
  *
  * Crash safety: written to <path>.tmp, flushed, closed, fsync'ed, renamed over <path>, and
@@ -34,7 +37,7 @@
 #endif
 
 #define FORMAT_NAME "lasr-checkpoint"
-enum { N_NEWTON_COUNTS = 10, N_NEWTON_VALUES = 6, N_CHEM_STATS = 8 };
+enum { N_NEWTON_COUNTS = 10, N_NEWTON_VALUES = 6, N_NEWTON_QUALITY = 4, N_CHEM_STATS = 8 };
 
 static uint64_t fnv1a(uint64_t h, const void *p, size_t n)
 {
@@ -81,6 +84,8 @@ int lasr_checkpoint_alloc(lasr_ctx *ctx, int64_t n_particles, int64_t n_facets, 
     cp->n_field_steps = n_field_steps;
     /* +1: calloc(0) may return NULL, which would read as a failure */
     cp->q = calloc((size_t)(6 * n_particles) + 1, sizeof(double));
+    cp->velocity = calloc((size_t)(6 * n_particles) + 1, sizeof(double));
+    cp->momentum = calloc((size_t)(6 * n_particles) + 1, sizeof(double));
     cp->eps0 = calloc((size_t)n_facets + 1, sizeof(double));
     if (n_hist > 0)
         cp->history = calloc((size_t)n_hist * (size_t)n_facets + 1, sizeof(double));
@@ -88,7 +93,7 @@ int lasr_checkpoint_alloc(lasr_ctx *ctx, int64_t n_particles, int64_t n_facets, 
     cp->rows = calloc((size_t)n_rows * (size_t)n_cols + 1, sizeof(double));
     cp->col_names = calloc((size_t)n_cols + 1, sizeof(char *));
     cp->field_t = calloc((size_t)n_field_steps + 1, sizeof(double));
-    if (!cp->q || !cp->eps0 || (n_hist > 0 && !cp->history) || !cp->chem_state || !cp->rows || !cp->col_names ||
+    if (!cp->q || !cp->velocity || !cp->momentum || !cp->eps0 || (n_hist > 0 && !cp->history) || !cp->chem_state || !cp->rows || !cp->col_names ||
         !cp->field_t) {
         lasr_checkpoint_destroy(&cp);
         return lasr_error(ctx, LASR_ERR_NOMEM, "checkpoint: out of memory for %lld particles, %lld facets",
@@ -106,6 +111,8 @@ void lasr_checkpoint_destroy(lasr_checkpoint **cpp)
     free(cp->scenario_yaml);
     free(cp->scenario_name);
     free(cp->q);
+    free(cp->velocity);
+    free(cp->momentum);
     free(cp->history);
     free(cp->eps0);
     free(cp->chem_state);
@@ -220,6 +227,13 @@ static int write_contents(hid_t f, const lasr_checkpoint *cp)
                                   ns->t_assembly,    ns->t_factor,       ns->t_solve};
     bad |= dset_write(f, "/mech/newton_counts", I, 1, N_NEWTON_COUNTS, 0, nc, "-");
     bad |= dset_write(f, "/mech/newton_values", D, 1, N_NEWTON_VALUES, 0, nv, "N, N, N, s, s, s");
+    double qv[N_NEWTON_QUALITY] = {ns->last_ke_ratio, ns->max_ke_ratio, ns->last_static_ratio, ns->max_static_ratio};
+    bad |= dset_write(f, "/mech/newton_quality", D, 1, N_NEWTON_QUALITY, 0, qv, "-");
+    if (cp->dynamic) {
+        bad |= dset_write(f, "/mech/velocity", D, 2, cp->n_particles, 6, cp->velocity, "mm, rad per pseudo step");
+        bad |= dset_write(f, "/mech/momentum", D, 2, cp->n_particles, 6, cp->momentum, "N, N mm");
+        bad |= attr_f64(f, "slowest_mode", cp->slowest_mode);
+    }
     bad |= dset_write(f, "/chem/state", D, 2, cp->n_aggregates, cp->n_chem_state, cp->chem_state, "model-defined");
     const lasr_chem_stats *cs = &cp->chem_stats;
     int64_t cv[N_CHEM_STATS] = {cs->nst, cs->nfe, cs->nni, cs->ncfn, cs->netf, cs->nsetups, cs->njev, cs->nreinit};
@@ -394,6 +408,15 @@ int lasr_checkpoint_read(lasr_ctx *ctx, const char *path, lasr_checkpoint **out)
     double nv[N_NEWTON_VALUES];
     bad = bad || dset_read(f, "/mech/newton_counts", I, 1, N_NEWTON_COUNTS, 0, nc) < 0;
     bad = bad || dset_read(f, "/mech/newton_values", D, 1, N_NEWTON_VALUES, 0, nv) < 0;
+    double qv[N_NEWTON_QUALITY] = {0, 0, 0, 0};
+    if (!bad && H5Lexists(f, "/mech/newton_quality", H5P_DEFAULT) > 0)
+        bad = dset_read(f, "/mech/newton_quality", D, 1, N_NEWTON_QUALITY, 0, qv) < 0;
+    cp->dynamic = !bad && H5Lexists(f, "/mech/velocity", H5P_DEFAULT) > 0;
+    if (cp->dynamic) {
+        bad = dset_read(f, "/mech/velocity", D, 2, cp->n_particles, 6, cp->velocity) < 0 ||
+              dset_read(f, "/mech/momentum", D, 2, cp->n_particles, 6, cp->momentum) < 0 ||
+              attr_read(f, "slowest_mode", D, &cp->slowest_mode) < 0;
+    }
     bad = bad || dset_read(f, "/chem/state", D, 2, cp->n_aggregates, cp->n_chem_state, cp->chem_state) < 0;
     bad = bad || dset_read(f, "/chem/stats", I, 1, N_CHEM_STATS, 0, cv) < 0;
     bad = bad || dset_read(f, "/series/rows", D, 2, cp->n_rows, cp->n_cols, cp->rows) < 0;
@@ -420,6 +443,10 @@ int lasr_checkpoint_read(lasr_ctx *ctx, const char *path, lasr_checkpoint **out)
     ns->t_assembly = nv[3];
     ns->t_factor = nv[4];
     ns->t_solve = nv[5];
+    ns->last_ke_ratio = qv[0];
+    ns->max_ke_ratio = qv[1];
+    ns->last_static_ratio = qv[2];
+    ns->max_static_ratio = qv[3];
     lasr_chem_stats *cs = &cp->chem_stats;
     cs->nst = (long)cv[0];
     cs->nfe = (long)cv[1];

@@ -52,38 +52,11 @@
  * The linear-solver layer checks status and rcond; a failed factorization or a non-finite
  * residual is LASR_ERR_NUMERIC, never a NaN in the results.
  */
-#include "lasr/mech.h"
+#include "newton_impl.h"
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-struct lasr_newton {
-    const lasr_mech *me;
-    const lasr_mesh *m;
-    lasr_facet_law law;
-    lasr_newton_opts o;
-    int64_t ndof, nf;
-    lasr_linsolve *ls;
-    lasr_csc K;
-    double *eps[3], *sig[3];
-    double *tangent;           /* [9 nf], when the law's tangent is ever factorized */
-    double *hist_old, *hist_new; /* n_hist > 0 only */
-    double *eps_V;             /* [nf] tet volumetric strain of each facet's tet (n_hist > 0 only) */
-    double *fint, *R, *dq;
-    double *q0, *R0;           /* line search: start point and its residual */
-    double *S, *Y, *rho;       /* BFGS pairs: S[i] = s_i Δq_i, Y[i] = R_before − R_after, rho = 1/S·Y */
-    int n_pairs, head;         /* pairs stored; index of the oldest */
-    double *alpha_ls;          /* [bfgs_memory] two-loop coefficients */
-    int analyzed, factor_valid;
-    int prev_iters;            /* iterations of the previous call (refactor_every rule) */
-    double visc_c;             /* viscosity c = η/Δt, 0 = off */
-    double *visc_ref;          /* [6 nf] mechanical strains (ε_N − ε⁰_N, ε_M, ε_L) of the reference,
-                                  then 3 nf of scratch for the viscous stresses */
-    double visc_force;         /* ‖viscous force‖ on the free DOFs after the last converged call */
-    const lasr_bc *bc_seen;
-    int64_t bc_version;
-    lasr_newton_stats st;
-};
 
 void lasr_newton_opts_default(lasr_newton_opts *o)
 {
@@ -98,6 +71,11 @@ void lasr_newton_opts_default(lasr_newton_opts *o)
     o->regularization = 0;
     o->bfgs_memory = 30;
     o->stall_iter = 0;
+    o->equilibrium = LASR_EQ_STATIC;
+    o->dyn_ramp_periods = 1.0;
+    o->dyn_max_steps = 3000;
+    o->dyn_rtol = 1e-6;
+    o->dyn_path = 1;
 }
 
 /* Does iteration k (0-based) of the current call factorize the law's tangent (rather than
@@ -131,6 +109,11 @@ int lasr_newton_create(lasr_ctx *ctx, const lasr_mech *me, const lasr_facet_law 
                           "regularization %g, bfgs_memory %d)",
                           (int)o->method, o->line_search, o->ls_tol, o->refactor_every, o->regularization,
                           o->bfgs_memory);
+    if (o->equilibrium < LASR_EQ_STATIC || o->equilibrium > LASR_EQ_STIFFNESS_RELAXATION ||
+        !(o->dyn_ramp_periods >= 0) || o->dyn_max_steps < 1 || !(o->dyn_rtol > 0))
+        return lasr_error(ctx, LASR_ERR_INPUT,
+                          "newton: invalid pseudo-dynamic options (equilibrium %d, ramp %g periods, %d steps, rtol %g)",
+                          (int)o->equilibrium, o->dyn_ramp_periods, o->dyn_max_steps, o->dyn_rtol);
     lasr_newton *nt = calloc(1, sizeof *nt);
     if (!nt)
         return lasr_error(ctx, LASR_ERR_NOMEM, "newton: out of memory");
@@ -182,6 +165,8 @@ int lasr_newton_create(lasr_ctx *ctx, const lasr_mech *me, const lasr_facet_law 
     nt->R = calloc(nd, sizeof(double));
     nt->dq = calloc(nd, sizeof(double));
     bad |= !nt->fint || !nt->R || !nt->dq;
+    if (!bad && o->equilibrium != LASR_EQ_STATIC)
+        bad |= lasr_newton_relax_alloc(nt) != 0;
     if (bad) {
         lasr_newton_destroy(&nt);
         return lasr_error(ctx, LASR_ERR_NOMEM, "newton: out of memory (%lld DOFs, %lld facets)",
@@ -216,11 +201,11 @@ void lasr_newton_destroy(lasr_newton **np)
     free(nt->rho);
     free(nt->alpha_ls);
     free(nt->visc_ref);
+    lasr_newton_relax_free(nt);
     free(nt);
     *np = NULL;
 }
 
-/* Strains, tractions (and tangent if asked), f_int and the free residual at q. */
 /* Grounded springs (passive restraint): f_int += k (n·u_p) n on the translations of p. */
 static void add_spring_forces(const lasr_bc *bc, const double *q, double *fint)
 {
@@ -310,9 +295,9 @@ static double viscous_force_norm(lasr_newton *nt, const lasr_bc *bc, const doubl
     return sqrt(s2);
 }
 
-static int evaluate(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const double *q,
-                    const double *eps0_N, int want_tangent, double *rnorm, double *reac_norm,
-                    double *facet_norm)
+int lasr_newton_evaluate(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const double *q,
+                         const double *eps0_N, const double *hist_from, int want_tangent,
+                         double *rnorm, double *reac_norm, double *facet_norm)
 {
     lasr_mech_strains(nt->me, q, nt->eps[0], nt->eps[1], nt->eps[2]);
     if (nt->eps_V)
@@ -326,7 +311,7 @@ static int evaluate(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const dou
         .sig_N = nt->sig[0], .sig_M = nt->sig[1], .sig_L = nt->sig[2],
         .tangent = want_tangent ? nt->tangent : NULL,
         .tangent_stride = nt->nf,
-        .hist_old = nt->hist_old,
+        .hist_old = hist_from ? hist_from : nt->hist_old,
         .hist_new = nt->hist_new,
         .hist_stride = nt->nf,
     };
@@ -365,8 +350,7 @@ static int evaluate(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const dou
     return LASR_OK;
 }
 
-/* Assemble, apply the Dirichlet rows/columns, (analyze once,) factorize. */
-static int factorize(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, int use_tangent)
+void lasr_newton_assemble(lasr_newton *nt, const lasr_bc *bc, int use_tangent)
 {
     double t0 = lasr_wtime();
     double EN, ET;
@@ -399,8 +383,13 @@ static int factorize(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, int use_
         }
     }
     nt->st.assemblies++;
+    nt->st.t_assembly += lasr_wtime() - t0;
+}
+
+int lasr_newton_factorize(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, int use_tangent)
+{
+    lasr_newton_assemble(nt, bc, use_tangent);
     double t1 = lasr_wtime();
-    nt->st.t_assembly += t1 - t0;
     int st;
     if (!nt->analyzed) {
         if ((st = lasr_linsolve_analyze(ctx, nt->ls, &nt->K)))
@@ -418,8 +407,7 @@ static int factorize(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, int use_
     return LASR_OK;
 }
 
-/* Σ a·b over the free DOFs. */
-static double dot_free(const lasr_bc *bc, int64_t n, const double *a, const double *b)
+double lasr_newton_dot_free(const lasr_bc *bc, int64_t n, const double *a, const double *b)
 {
     double s = 0;
     for (int64_t d = 0; d < n; d++)
@@ -441,7 +429,7 @@ static int direction(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc)
         for (int c = nt->n_pairs - 1; c >= 0; c--) {
             int i = (nt->head + c) % m;
             const double *Si = nt->S + (size_t)i * (size_t)n, *Yi = nt->Y + (size_t)i * (size_t)n;
-            double a = nt->rho[i] * dot_free(bc, n, Si, w);
+            double a = nt->rho[i] * lasr_newton_dot_free(bc, n, Si, w);
             nt->alpha_ls[i] = a;
             for (int64_t d = 0; d < n; d++)
                 w[d] -= a * Yi[d];
@@ -457,7 +445,7 @@ static int direction(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc)
     for (int c = 0; c < nt->n_pairs; c++) {
         int i = (nt->head + c) % m;
         const double *Si = nt->S + (size_t)i * (size_t)n, *Yi = nt->Y + (size_t)i * (size_t)n;
-        double b = nt->rho[i] * dot_free(bc, n, Yi, nt->dq);
+        double b = nt->rho[i] * lasr_newton_dot_free(bc, n, Yi, nt->dq);
         for (int64_t d = 0; d < n; d++)
             nt->dq[d] += (nt->alpha_ls[i] - b) * Si[d];
     }
@@ -504,10 +492,10 @@ static int eval_at(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const doub
     for (int64_t d = 0; d < nt->ndof; d++)
         if (!lasr_bc_is_fixed(bc, d))
             q[d] = nt->q0[d] + s * nt->dq[d];
-    int st = evaluate(ctx, nt, bc, q, eps0_N, want_tangent, r, reac, ffac);
+    int st = lasr_newton_evaluate(ctx, nt, bc, q, eps0_N, NULL, want_tangent, r, reac, ffac);
     if (st)
         return st;
-    *G = dot_free(bc, nt->ndof, nt->dq, nt->R);
+    *G = lasr_newton_dot_free(bc, nt->ndof, nt->dq, nt->R);
     return LASR_OK;
 }
 
@@ -593,7 +581,10 @@ int lasr_newton_solve(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const d
         nt->bc_seen = bc;
         nt->bc_version = lasr_bc_version(bc);
         nt->factor_valid = 0;
+        nt->mass_valid = 0;
     }
+    if (nt->o.equilibrium != LASR_EQ_STATIC)
+        return lasr_newton_relax(ctx, nt, bc, eps0_N, q, outcome);
     for (int64_t d = 0; d < nt->ndof; d++)
         if (lasr_bc_is_fixed(bc, d))
             q[d] = lasr_bc_value(bc, d);
@@ -610,7 +601,8 @@ int lasr_newton_solve(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const d
 
     double r, reac, ffac;
     const int prev = nt->prev_iters;
-    if ((st = evaluate(ctx, nt, bc, q, eps0_N, tangent_at(o, 0, prev, nt->factor_valid), &r, &reac, &ffac)))
+    if ((st = lasr_newton_evaluate(ctx, nt, bc, q, eps0_N, NULL, tangent_at(o, 0, prev, nt->factor_valid), &r,
+                                    &reac, &ffac)))
         return st;
     const double r0 = r;
     double ref = fmax(fmax(r0, ffac), fmax(fext, reac));
@@ -622,7 +614,7 @@ int lasr_newton_solve(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const d
     while (!conv && k < o->max_iter && !(o->stall_iter > 0 && k - k_best >= o->stall_iter)) {
         const int tan_now = tangent_at(o, k, prev, nt->factor_valid);
         if (tan_now || !nt->factor_valid) {
-            if ((st = factorize(ctx, nt, bc, tan_now)))
+            if ((st = lasr_newton_factorize(ctx, nt, bc, tan_now)))
                 return st;
             nt->n_pairs = nt->head = 0; /* pairs refer to the previous matrix */
         }
@@ -633,7 +625,7 @@ int lasr_newton_solve(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const d
             if (!lasr_bc_is_fixed(bc, d) && !isfinite(nt->dq[d]))
                 return lasr_error(ctx, LASR_ERR_NUMERIC,
                                   "newton: non-finite correction at DOF %lld (iteration %d)", (long long)d, k);
-        const double G0 = dot_free(bc, nd, nt->dq, nt->R);
+        const double G0 = lasr_newton_dot_free(bc, nd, nt->dq, nt->R);
         memcpy(nt->q0, q, (size_t)nd * sizeof(double));
         if (nt->R0)
             memcpy(nt->R0, nt->R, (size_t)nd * sizeof(double));
@@ -676,6 +668,8 @@ void lasr_newton_commit(lasr_newton *nt)
     if (nt->hist_old)
         memcpy(nt->hist_old, nt->hist_new,
                (size_t)nt->law.ops->n_hist * (size_t)nt->nf * sizeof(double));
+    if (nt->o.equilibrium != LASR_EQ_STATIC)
+        lasr_newton_relax_commit(nt);
 }
 
 const double *lasr_newton_traction(const lasr_newton *nt, int comp) { return nt->sig[comp]; }
@@ -709,6 +703,7 @@ void lasr_newton_forget(lasr_newton *nt)
     if (strcmp(lasr_linsolve_name(nt->ls), "cholmod") != 0)
         nt->analyzed = 0;
     nt->factor_valid = 0;
+    nt->mass_valid = 0;
     nt->prev_iters = 0;
     nt->n_pairs = nt->head = 0;
     nt->bc_seen = NULL;
