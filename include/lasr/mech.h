@@ -194,7 +194,7 @@ typedef struct lasr_newton_opts {
 /* method BFGS, max_iter 200, rtol 1e-8, atol 1e-10 N, etol 1e-16, line_search 4,
  * ls_tol 0.5, refactor_every 20, regularization 0, bfgs_memory 30, stall_iter 0 (the values measured
  * fastest on the ASR scenes, BENCHMARKS.md, issue 6); equilibrium STATIC, dyn_ramp_periods 1,
- * dyn_max_steps 3000, dyn_rtol 1e-6, dyn_path 1. */
+ * dyn_max_steps 3000, dyn_rtol 1e-5, dyn_path 1. */
 void lasr_newton_opts_default(lasr_newton_opts *o);
 
 /* The outcome of a call, separate from errors (status). */
@@ -255,6 +255,8 @@ const double *lasr_newton_strain(const lasr_newton *nt, int comp);
  * (the force the supports exert on the specimen is f_int − f_ext there). */
 const double *lasr_newton_internal_force(const lasr_newton *nt);
 const lasr_newton_stats *lasr_newton_get_stats(const lasr_newton *nt);
+/* "static", "dynamic_relaxation" or "stiffness_relaxation" (the solver.equilibrium names). */
+const char *lasr_newton_equilibrium_name(const lasr_newton *nt);
 /* The linear solver in use ("klu" / "cholmod") and its statistics. */
 const char *lasr_newton_linear_solver(const lasr_newton *nt);
 const lasr_linsolve_stats *lasr_newton_linsolve_stats(const lasr_newton *nt);

@@ -14,7 +14,9 @@ int lasr_ctx_create(lasr_ctx **out)
     lasr_ctx *c = calloc(1, sizeof *c);
     if (!c)
         return LASR_ERR_NOMEM;
-    c->log_level = LASR_LOG_INFO;
+    /* LASR_LOG=debug: solver traces (one line per equilibrium) on top of the info lines */
+    const char *lv = getenv("LASR_LOG");
+    c->log_level = lv && strcmp(lv, "debug") == 0 ? LASR_LOG_DEBUG : LASR_LOG_INFO;
     c->log = stderr;
     gsl_set_error_handler_off();
     H5Eset_auto2(H5E_DEFAULT, NULL, NULL);

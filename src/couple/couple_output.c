@@ -274,7 +274,7 @@ int lasr_couple_output_step(lasr_ctx *ctx, lasr_couple_output *o, double t_days,
 
 /* /series/<column> for the rows so far, replacing an earlier /series. */
 static int write_series(lasr_ctx *ctx, lasr_couple_output *o, int n_rows, int n_cols, const char *const *cols,
-                        const double *rows, int with_crack)
+                        const unsigned char *show, const double *rows)
 {
     if (H5Lexists(o->file, "/series", H5P_DEFAULT) > 0 && H5Ldelete(o->file, "/series", H5P_DEFAULT) < 0)
         return lasr_error(ctx, LASR_ERR_IO, "%s/result.h5: cannot replace /series", o->dir);
@@ -283,7 +283,7 @@ static int write_series(lasr_ctx *ctx, lasr_couple_output *o, int n_rows, int n_
         return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
     int rc = LASR_OK;
     for (int c = 0; rc == LASR_OK && c < n_cols; c++) {
-        if (!with_crack && strcmp(cols[c], "cracked_facet_fraction") == 0)
+        if (show && !show[c])
             continue;
         for (int r = 0; r < n_rows; r++)
             col[r] = rows[r * n_cols + c];
@@ -329,9 +329,10 @@ static int write_xdmf(lasr_ctx *ctx, const lasr_couple_output *o, int with_crack
 }
 
 int lasr_couple_output_publish(lasr_ctx *ctx, lasr_couple_output *o, int n_rows, int n_cols,
-                               const char *const *cols, const double *rows, int with_crack)
+                               const char *const *cols, const unsigned char *show, const double *rows,
+                               int with_crack)
 {
-    int rc = write_series(ctx, o, n_rows, n_cols, cols, rows, with_crack);
+    int rc = write_series(ctx, o, n_rows, n_cols, cols, show, rows);
     if (rc)
         return rc;
     char live[4200], pub[4200], path[4200];
@@ -346,9 +347,10 @@ int lasr_couple_output_publish(lasr_ctx *ctx, lasr_couple_output *o, int n_rows,
 }
 
 int lasr_couple_output_close(lasr_ctx *ctx, lasr_couple_output *o, int n_rows, int n_cols,
-                             const char *const *cols, const double *rows, int with_crack)
+                             const char *const *cols, const unsigned char *show, const double *rows,
+                             int with_crack)
 {
-    int rc = write_series(ctx, o, n_rows, n_cols, cols, rows, with_crack);
+    int rc = write_series(ctx, o, n_rows, n_cols, cols, show, rows);
     if (rc != LASR_OK) {
         lasr_couple_output_abort(o);
         return rc;

@@ -33,18 +33,20 @@ int lasr_couple_output_step(lasr_ctx *ctx, lasr_couple_output *o, double t_days,
                             const double *alpha, const double *water, const double *eps0,
                             const double *sig_N, const double *sig_M, const double *sig_L,
                             const double *crack_opening);
-/* Write the series so far under /series and replace dir/result.h5 by a complete copy of
+/* Write the series so far under /series (as lasr_couple_output_close) and replace dir/result.h5 by a complete copy of
  * the live file (via result.h5.pub, fsync, rename), and the XDMF files for the steps so
  * far.  The live file stays open.  Used at checkpoints. */
 int lasr_couple_output_publish(lasr_ctx *ctx, lasr_couple_output *o, int n_rows, int n_cols,
-                               const char *const *cols, const double *rows, int with_crack);
-/* Write the series (n_rows × n_cols, column names; cracked_facet_fraction only if
- * with_crack) under /series, close the live file and rename it to result.h5, and write
+                               const char *const *cols, const unsigned char *show, const double *rows,
+                               int with_crack);
+/* Write the series (n_rows × n_cols, column names; the columns c with show[c], every one
+ * when show is NULL) under /series, close the live file and rename it to result.h5, and write
  * result.xdmf / result_facets.xdmf for the steps written so far.  Called on success and
  * on numerical failure alike, so that what was computed stays readable.  The step times
  * (n_steps, t) stay for a final checkpoint; lasr_couple_output_abort frees them. */
 int lasr_couple_output_close(lasr_ctx *ctx, lasr_couple_output *o, int n_rows, int n_cols,
-                             const char *const *cols, const double *rows, int with_crack);
+                             const char *const *cols, const unsigned char *show, const double *rows,
+                             int with_crack);
 /* Drop the live file if still open (error path: result.h5 stays as last published) and
  * free everything.  NULL-safe members; also the last call after close. */
 void lasr_couple_output_abort(lasr_couple_output *o);

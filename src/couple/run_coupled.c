@@ -74,15 +74,15 @@
 #include <string.h>
 #include <unistd.h>
 
-/* Columns of series.csv; cracked_facet_fraction only with the cracking law (ldpm). */
-enum { C_T, C_TC, C_RH, C_ALPHA, C_WATER, C_EAX, C_ELAT, C_EVOL, C_CRACK, C_WALL, N_COLS };
+/* Columns of series.csv: cracked_facet_fraction only with the cracking law (ldpm), the
+ * quasi-static quality of the accepted state (kinetic over strain energy, static residual
+ * over the force scale) only on a pseudo-dynamic equilibrium path; the rows and the
+ * checkpoints always hold them all. */
+enum { C_T, C_TC, C_RH, C_ALPHA, C_WATER, C_EAX, C_ELAT, C_EVOL, C_CRACK, C_KE, C_RES, C_WALL, N_COLS };
 static const char *const cols_all[N_COLS] = {
     "t_days", "T_C", "rh", "reaction_degree", "imbibed_water_kg_m3",
-    "eps_axial", "eps_lateral", "eps_vol", "cracked_facet_fraction", "wall_s",
-};
-static const char *const cols_elastic[N_COLS - 1] = {
-    "t_days", "T_C", "rh", "reaction_degree", "imbibed_water_kg_m3",
-    "eps_axial", "eps_lateral", "eps_vol", "wall_s",
+    "eps_axial", "eps_lateral", "eps_vol", "cracked_facet_fraction",
+    "kinetic_energy_ratio", "static_residual_ratio", "wall_s",
 };
 
 typedef struct coupled {
@@ -92,6 +92,9 @@ typedef struct coupled {
     int64_t *agg;           /* [sc.n] particle index of aggregate k */
     lasr_mech *me;
     lasr_scene_law law;
+    int dynamic;            /* a pseudo-dynamic equilibrium path (solver.equilibrium) */
+    double qs_tol;          /* solver.quasi_static_tol */
+    unsigned char show[N_COLS]; /* the columns series.csv shows */
     double crack_w;         /* output.crack_opening_mm: a facet opened wider is cracked */
     double rtol;            /* solver.newton_rtol (for the failure message) */
     int stall_iter;         /* solver.newton_stall_iterations, applied while the increment can still be cut */
@@ -239,7 +242,9 @@ static int solve_equilibrium(lasr_ctx *ctx, coupled *c, const double *eps0, lasr
     if (!c->rigid_platen)
         return lasr_newton_solve(ctx, c->nt, c->bc, eps0, c->q, out);
     const lasr_mesh *m = c->mesh;
-    const double tol = 1e-6 * fabs(c->platen_F);
+    /* the reaction is as accurate as the equilibria behind it: a pseudo-dynamic one stops at
+     * solver.dynamic_rtol of the force scale */
+    const double tol = fmax(1e-6, c->dynamic ? 10.0 * c->rtol : 0.0) * fabs(c->platen_F);
     double U = c->q[6 * c->platen_node + 2], k = c->platen_k0;
     double U_prev = 0.0, g_prev = 0.0;
     for (int it = 0; it < 30; it++) {
@@ -279,7 +284,11 @@ static int setup_mechanics(lasr_ctx *ctx, const lasr_scenario *s, coupled *c)
         return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
     lasr_newton_opts o;
     lasr_scene_newton_opts(s, &o);
-    c->rtol = o.rtol;
+    c->rtol = o.equilibrium == LASR_EQ_STATIC ? o.rtol : o.dyn_rtol;
+    c->dynamic = o.equilibrium != LASR_EQ_STATIC;
+    c->qs_tol = lasr_scn_num(s, "solver.quasi_static_tol");
+    for (int k = 0; k < N_COLS; k++)
+        c->show[k] = k == C_CRACK ? c->law.inelastic : k == C_KE || k == C_RES ? c->dynamic : 1;
     c->stall_iter = o.stall_iter;
     /* the pseudo-dynamic paths cross snap-throughs by inertia: no viscous fallback */
     c->eta = c->law.inelastic && o.equilibrium == LASR_EQ_STATIC ? lasr_scn_num(s, "solver.viscous_time_days") : 0.0;
@@ -457,11 +466,15 @@ static int equilibrate(lasr_ctx *ctx, coupled *c, int max_sub, double t, double 
                                   "last output time", t, load, max_sub, visc, w_done, cause);
             return lasr_error(ctx, LASR_ERR_NUMERIC,
                               "equilibrium not found at t = %.6g days%s: with the eigenstrain increment cut to "
-                              "1/%d (coupling.max_substeps)%s, %.3g of it applied, Newton stopped after %d "
-                              "iterations at residual %.3g N against the tolerance %.3g N (solver.newton_max_iter, "
-                              "solver.newton_rtol)%s; the outputs end at the last output time",
-                              t, load, max_sub, visc, w_done, ns->last_iterations, ns->last_residual,
-                              ns->last_reference * c->rtol, cause);
+                              "1/%d (coupling.max_substeps)%s, %.3g of it applied, %s stopped after %d "
+                              "%s at residual %.3g N against the tolerance %.3g N (%s)%s; the outputs end at the "
+                              "last output time",
+                              t, load, max_sub, visc, w_done, c->dynamic ? "the pseudo-dynamics" : "Newton",
+                              ns->last_iterations, c->dynamic ? "pseudo steps" : "iterations", ns->last_residual,
+                              ns->last_reference * c->rtol,
+                              c->dynamic ? "solver.dynamic_max_steps, solver.dynamic_rtol"
+                                         : "solver.newton_max_iter, solver.newton_rtol",
+                              cause);
         }
         h *= 0.5;
         h_min = fmin(h_min, h);
@@ -496,16 +509,16 @@ static double crack_fraction(coupled *c)
     return (double)n / (double)m->n_facets;
 }
 
-/* One series row (N_COLS values) to series.csv. */
+/* One series row (N_COLS values) to series.csv: the shown columns only (interface.md:
+ * those the scene computes). */
 static int csv_row(lasr_ctx *ctx, const coupled *c, lasr_csv *csv, const double *row)
 {
-    if (c->law.inelastic)
-        return lasr_csv_row(ctx, csv, row);
-    /* The elastic law cannot crack: the column is left out (interface.md). */
-    double short_row[N_COLS - 1];
-    memcpy(short_row, row, C_CRACK * sizeof(double));
-    short_row[C_CRACK] = row[C_WALL];
-    return lasr_csv_row(ctx, csv, short_row);
+    double shown[N_COLS];
+    int n = 0;
+    for (int k = 0; k < N_COLS; k++)
+        if (c->show[k])
+            shown[n++] = row[k];
+    return lasr_csv_row(ctx, csv, shown);
 }
 
 /* Room for one more row in c->rows. */
@@ -551,12 +564,15 @@ static int add_row(lasr_ctx *ctx, coupled *c, lasr_csv *csv, double t, double wa
     row[C_ELAT] = eps[1] - c->eps_ref[1];
     row[C_EVOL] = eps[2] - c->eps_ref[2];
     row[C_CRACK] = c->law.inelastic ? crack_fraction(c) : 0.0;
+    const lasr_newton_stats *ns = lasr_newton_get_stats(c->nt);
+    row[C_KE] = ns->last_ke_ratio;
+    row[C_RES] = ns->last_static_ratio;
     row[C_WALL] = wall;
     c->n_rows++;
     return csv_row(ctx, c, csv, row);
 }
 
-static void fill_summary(coupled *c, lasr_summary *sum)
+static void fill_summary(lasr_ctx *ctx, coupled *c, lasr_summary *sum)
 {
     const lasr_mesh *m = c->mesh;
     lasr_summary_int(sum, "n_particles", m->n_particles);
@@ -587,6 +603,26 @@ static void fill_summary(coupled *c, lasr_summary *sum)
         lasr_summary_int(sum, "stats.solves", ns->solves);
         lasr_summary_str(sum, "stats.linear_solver", lasr_newton_linear_solver(c->nt));
         lasr_summary_num(sum, "stats.max_residual", ns->max_residual);
+        lasr_summary_int(sum, "stats.law_evaluations", ns->evaluations);
+        if (c->dynamic) {
+            lasr_summary_str(sum, "stats.equilibrium_path", lasr_newton_equilibrium_name(c->nt));
+            lasr_summary_num(sum, "stats.pseudo_steps_per_equilibrium",
+                             ns->calls > 0 ? (double)ns->iterations / (double)ns->calls : 0.0);
+            lasr_summary_num(sum, "stats.max_kinetic_energy_ratio", ns->max_ke_ratio);
+            lasr_summary_num(sum, "stats.max_static_residual_ratio", ns->max_static_ratio);
+            const int qs = ns->max_ke_ratio <= c->qs_tol && ns->max_static_ratio <= c->qs_tol;
+            lasr_summary_bool(sum, "stats.quasi_static", qs);
+            if (!qs) {
+                char msg[400];
+                snprintf(msg, sizeof msg,
+                         "not quasi-static: an accepted state had kinetic/strain energy %.3g and static residual "
+                         "%.3g of the force scale, above solver.quasi_static_tol = %g (tighten "
+                         "solver.dynamic_rtol or lengthen solver.dynamic_ramp_periods)",
+                         ns->max_ke_ratio, ns->max_static_ratio, c->qs_tol);
+                lasr_summary_str(sum, "message", msg);
+                lasr_log(ctx, LASR_LOG_INFO, "warning: %s", msg);
+            }
+        }
         if (c->eta > 0.0) {
             lasr_summary_int(sum, "stats.viscous_equilibria", c->viscous_eq);
             lasr_summary_num(sum, "stats.max_viscosity_eta_over_dt", c->visc_max);
@@ -760,9 +796,14 @@ static int run_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
     if (rc == LASR_OK && !cp)
         unlink(path);
     snprintf(path, sizeof path, "%s/series.csv", outdir);
-    if (rc == LASR_OK)
-        rc = c.law.inelastic ? lasr_csv_open(ctx, path, N_COLS, cols_all, &csv)
-                             : lasr_csv_open(ctx, path, N_COLS - 1, cols_elastic, &csv);
+    if (rc == LASR_OK) {
+        const char *names[N_COLS];
+        int n = 0;
+        for (int k = 0; k < N_COLS; k++)
+            if (c.show[k])
+                names[n++] = cols_all[k];
+        rc = lasr_csv_open(ctx, path, n, names, &csv);
+    }
     double t_out = 0.0;
     if (rc == LASR_OK) {
         rc = cp ? lasr_couple_output_resume(ctx, &out, outdir, c.mesh, cp->n_field_steps, cp->field_t)
@@ -814,7 +855,7 @@ static int run_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
         if (c.law.inelastic)
             lasr_newton_forget(c.nt);
         if (rc == LASR_OK)
-            rc = lasr_couple_output_publish(ctx, &out, c.n_rows, N_COLS, cols_all, c.rows, c.law.inelastic);
+            rc = lasr_couple_output_publish(ctx, &out, c.n_rows, N_COLS, cols_all, c.show, c.rows, c.law.inelastic);
         if (rc == LASR_OK)
             rc = write_checkpoint(ctx, &c, s, &ls, &out, outdir, 0);
         ck_last = lasr_wtime();
@@ -881,7 +922,7 @@ static int run_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
         }
         if (sync && ls.time < t_end && lasr_wtime() - ck_last >= ck_wall) {
             double t2 = lasr_wtime();
-            rc = lasr_couple_output_publish(ctx, &out, c.n_rows, N_COLS, cols_all, c.rows, c.law.inelastic);
+            rc = lasr_couple_output_publish(ctx, &out, c.n_rows, N_COLS, cols_all, c.show, c.rows, c.law.inelastic);
             if (rc == LASR_OK)
                 rc = write_checkpoint(ctx, &c, s, &ls, &out, outdir, 0);
             ck_last = lasr_wtime();
@@ -891,7 +932,7 @@ static int run_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
     /* Whatever happened after the files were opened, close them valid. */
     double t1 = lasr_wtime();
     if (out_open) {
-        int crc = lasr_couple_output_close(ctx, &out, c.n_rows, N_COLS, cols_all, c.rows, c.law.inelastic);
+        int crc = lasr_couple_output_close(ctx, &out, c.n_rows, N_COLS, cols_all, c.show, c.rows, c.law.inelastic);
         if (rc == LASR_OK || stopped)
             rc = crc ? crc : rc;
         /* The final state, or the state at the stop, after result.h5 holds all its steps. */
@@ -924,7 +965,7 @@ static int run_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
         lasr_timings_add(t, "output", t_out);
         lasr_timings_add(t, "checkpoint", t_ck);
     }
-    fill_summary(&c, sum);
+    fill_summary(ctx, &c, sum);
     coupled_free(&c);
     return rc;
 }

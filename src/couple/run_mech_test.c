@@ -146,6 +146,8 @@ static int load_initial_state(lasr_ctx *ctx, const lasr_scenario *s, const lasr_
                         lasr_newton_n_hist(nt), cp->n_hist);
     if (rc == LASR_OK) {
         lasr_newton_set_history(nt, cp->history);
+        /* the state is at rest under its eigenstrain: no pseudo-dynamic ramp from zero */
+        lasr_newton_set_committed_eigenstrain(nt, cp->eps0);
         memcpy(q0, cp->q, (size_t)(6 * m->n_particles) * sizeof *q0);
         if (!(*eps0 = malloc((size_t)m->n_facets * sizeof **eps0)))
             rc = lasr_error(ctx, LASR_ERR_NOMEM, "out of memory for the eigenstrain");
@@ -399,7 +401,9 @@ int lasr_run_mech_test(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
                                 "test: equilibrium not met at the platen displacement %.6g mm (strain %.4g) "
                                 "with the step cut %d times (residual %.3g N, tolerance %.3g N); the series "
                                 "up to %.6g mm are valid",
-                                d_try, d_try / H, c.max_cuts, ns->last_residual, c.opts.rtol * ns->last_reference,
+                                d_try, d_try / H, c.max_cuts, ns->last_residual,
+                                (c.opts.equilibrium == LASR_EQ_STATIC ? c.opts.rtol : c.opts.dyn_rtol) *
+                                    ns->last_reference,
                                 delta);
                 reason = "failed";
                 break;

@@ -75,9 +75,11 @@ void lasr_scene_newton_opts(const lasr_scenario *s, lasr_newton_opts *o)
     o->rtol = lasr_scn_num(s, "solver.newton_rtol");
     o->stall_iter = (int)lasr_scn_int(s, "solver.newton_stall_iterations");
     const char *eq = lasr_scn_str(s, "solver.equilibrium");
-    o->equilibrium = strcmp(eq, "dynamic_relaxation") == 0     ? LASR_EQ_DYNAMIC_RELAXATION
-                   : strcmp(eq, "stiffness_relaxation") == 0 ? LASR_EQ_STIFFNESS_RELAXATION
-                                                              : LASR_EQ_STATIC;
+    const int ldpm = strcmp(lasr_scn_str(s, "physics.mechanics"), "ldpm") == 0;
+    o->equilibrium = strcmp(eq, "dynamic_relaxation") == 0                     ? LASR_EQ_DYNAMIC_RELAXATION
+                   : strcmp(eq, "stiffness_relaxation") == 0 || (ldpm && strcmp(eq, "auto") == 0)
+                       ? LASR_EQ_STIFFNESS_RELAXATION
+                       : LASR_EQ_STATIC;
     o->dyn_ramp_periods = lasr_scn_num(s, "solver.dynamic_ramp_periods");
     o->dyn_max_steps = (int)lasr_scn_int(s, "solver.dynamic_max_steps");
     o->dyn_rtol = lasr_scn_num(s, "solver.dynamic_rtol");

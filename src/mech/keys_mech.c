@@ -57,24 +57,30 @@ const lasr_key_def lasr_keys_mech[] = {
      "static equilibrium fails at the smallest sub-increment) or first (at the first failed "
      "static attempt of a step, before the increment is cut: faster through heavy cracking, "
      "more states viscous; summary.json stats.viscous_equilibria, stats.max_viscous_force_ratio)"},
-    {"solver.equilibrium", LASR_T_ENUM, "static", 0, 0, 0, "", "static|dynamic_relaxation|stiffness_relaxation",
+    {"solver.equilibrium", LASR_T_ENUM, "auto", 0, 0, 0, "", "auto|static|dynamic_relaxation|stiffness_relaxation",
      "how an equilibrium is found: static (Newton, solver.newton_*), or as the rest state of damped "
      "pseudo-dynamics in a pseudo-time (solver.dynamic_*): dynamic_relaxation with lumped fictitious "
      "masses (no linear solve), stiffness_relaxation with the elastic stiffness as mass matrix (one "
-     "solve with its kept factorization per pseudo step); the pseudo-time is not physical time"},
+     "solve with its kept factorization per pseudo step); the pseudo-time is not physical time; "
+     "auto = stiffness_relaxation with the cracking law (physics.mechanics: ldpm, measured fastest, "
+     "BENCHMARKS.md), static with the elastic law (one Newton iteration)"},
     {"solver.dynamic_ramp_periods", LASR_T_DOUBLE, "1", 0, 1000, 0, "-", NULL,
      "pseudo-dynamic paths: the increment of the eigenstrains and prescribed displacements of an "
      "equilibrium is ramped smoothly over this many periods of the slowest pseudo-dynamic mode (0 = at once)"},
     {"solver.dynamic_max_steps", LASR_T_INT, "3000", 1, 100000000, 0, "-", NULL,
      "pseudo-dynamic paths: pseudo steps (facet-law batches) per equilibrium before it is given up "
      "and its increment cut"},
-    {"solver.dynamic_rtol", LASR_T_DOUBLE, "1e-6", 1e-14, 1e-1, 0, "-", NULL,
+    {"solver.dynamic_rtol", LASR_T_DOUBLE, "1e-5", 1e-14, 1e-1, 0, "-", NULL,
      "pseudo-dynamic paths: converged when the static residual and the momentum of the last pseudo "
      "step are both below this fraction of the force scale"},
     {"solver.dynamic_history", LASR_T_ENUM, "path", 0, 0, 0, "", "path|committed",
      "pseudo-dynamic paths: path = the facet law steps along the pseudo-time path (cracking by a "
      "transient counts, as in a dynamic test); committed = every pseudo step starts from the last "
      "committed history (the static incremental problem)"},
+    {"solver.quasi_static_tol", LASR_T_DOUBLE, "1e-4", 1e-14, 1, 0, "-", NULL,
+     "pseudo-dynamic paths: a run whose accepted states exceed this kinetic/strain energy ratio or "
+     "static residual (relative to the force scale) says so in summary.json (stats.quasi_static "
+     "false and the message) and on stderr"},
     {"solver.linear", LASR_T_ENUM, "auto", 0, 0, 0, "", "klu|cholmod|auto",
      "sparse direct solver of the mechanics"},
     {NULL, 0, NULL, 0, 0, 0, NULL, NULL, NULL},

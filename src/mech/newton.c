@@ -74,7 +74,7 @@ void lasr_newton_opts_default(lasr_newton_opts *o)
     o->equilibrium = LASR_EQ_STATIC;
     o->dyn_ramp_periods = 1.0;
     o->dyn_max_steps = 3000;
-    o->dyn_rtol = 1e-6;
+    o->dyn_rtol = 1e-5;
     o->dyn_path = 1;
 }
 
@@ -676,6 +676,11 @@ const double *lasr_newton_traction(const lasr_newton *nt, int comp) { return nt-
 const double *lasr_newton_strain(const lasr_newton *nt, int comp) { return nt->eps[comp]; }
 const double *lasr_newton_internal_force(const lasr_newton *nt) { return nt->fint; }
 const lasr_newton_stats *lasr_newton_get_stats(const lasr_newton *nt) { return &nt->st; }
+const char *lasr_newton_equilibrium_name(const lasr_newton *nt)
+{
+    static const char *const names[] = {"static", "dynamic_relaxation", "stiffness_relaxation"};
+    return names[nt->o.equilibrium];
+}
 const char *lasr_newton_linear_solver(const lasr_newton *nt) { return lasr_linsolve_name(nt->ls); }
 const lasr_linsolve_stats *lasr_newton_linsolve_stats(const lasr_newton *nt)
 {
@@ -700,6 +705,11 @@ void lasr_newton_set_history(lasr_newton *nt, const double *h)
  * matrix does not depend on earlier ones, and the (costly) analysis is kept. */
 void lasr_newton_forget(lasr_newton *nt)
 {
+    /* The pseudo-dynamic paths factorize only K0, whose factor is the same whenever it is
+     * computed (KLU's first pivots included): nothing to drop.  Their state (velocity,
+     * momentum, slowest-mode estimate) is checkpointed. */
+    if (nt->o.equilibrium != LASR_EQ_STATIC)
+        return;
     if (strcmp(lasr_linsolve_name(nt->ls), "cholmod") != 0)
         nt->analyzed = 0;
     nt->factor_valid = 0;

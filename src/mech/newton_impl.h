@@ -44,6 +44,7 @@ struct lasr_newton {
     double *qfix;              /* [ndof] start values of the prescribed DOFs (their ramp) */
     double *Rprev;             /* [ndof] residual of the previous pseudo step */
     double lam, lam_c;         /* Rayleigh-quotient estimate of the slowest mode (λ of P⁻¹K), committed */
+    double lam_call;           /* the estimate of the last call: geometric mean of its positive quotients */
     double ke_ratio;           /* kinetic / strain energy of the last converged call */
 };
 

@@ -66,7 +66,7 @@ int lasr_newton_relax_alloc(lasr_newton *nt)
         bad |= !(nt->mass = calloc(nd, sizeof(double)));
     if (nt->hist_old && nt->o.dyn_path)
         bad |= !(nt->hist_from = malloc((size_t)nt->law.ops->n_hist * nf * sizeof(double)));
-    nt->lam = nt->lam_c = 1.0;
+    nt->lam = nt->lam_c = nt->lam_call = 1.0;
     return bad ? -1 : 0;
 }
 
@@ -90,7 +90,7 @@ void lasr_newton_relax_commit(lasr_newton *nt)
     memcpy(nt->vel_c, nt->vel, nd * sizeof(double));
     memcpy(nt->mom_c, nt->mom, nd * sizeof(double));
     memcpy(nt->eps0_c, nt->eps0_k, (size_t)nt->nf * sizeof(double));
-    nt->lam_c = nt->lam;
+    nt->lam_c = nt->lam_call;
 }
 
 /* Lumped masses: the absolute row sums of K0 over the free DOFs (K is symmetric, so the
@@ -167,8 +167,8 @@ int lasr_newton_relax(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const d
     double nr = ceil(o->dyn_ramp_periods * period);
     const int n_ramp = nr < 1 ? 1 : nr > 0.5 * o->dyn_max_steps ? (int)(0.5 * o->dyn_max_steps) : (int)nr;
     const int path = nt->hist_from != NULL;
-    double r = 0, reac = 0, ffac = 0, ref = 0;
-    int k, conv = 0;
+    double r = 0, reac = 0, ffac = 0, ref = 0, log_lam = 0;
+    int k, conv = 0, n_lam = 0;
     for (k = 0; k < o->dyn_max_steps; k++) {
         const double s = ramp((k + 1.0) / n_ramp);
         for (int64_t f = 0; f < nf; f++)
@@ -196,19 +196,27 @@ int lasr_newton_relax(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const d
                 }
             if (vm > 0)
                 nt->lam = vdr / vm;
+            if (nt->lam > 0) {
+                log_lam += log(nt->lam);
+                n_lam++;
+            }
         }
         double alpha, beta;
         heavy_ball(nt->lam, &alpha, &beta);
         double m2 = 0;
         for (int64_t d = 0; d < nd; d++)
-            if (!lasr_bc_is_fixed(bc, d)) {
-                const double mn = beta * nt->mom[d] + alpha * nt->R[d];
-                m2 += mn * mn;
-            }
+            if (!lasr_bc_is_fixed(bc, d))
+                m2 += nt->mom[d] * nt->mom[d];
         const double tol = o->dyn_rtol * ref;
-        if (full && r <= tol && sqrt(m2) <= tol) {
-            conv = 1;
-            break;
+        if (full && r <= tol) {
+            if (beta * sqrt(m2) <= tol) {
+                conv = 1;
+                break;
+            }
+            /* Static already, but still moving: along a mode that nothing resists (a sliding
+             * crack) or through the equilibrium of an oscillation at full speed.  Kinetic
+             * damping: stop the motion here and go on from rest. */
+            memset(nt->mom, 0, (size_t)nd * sizeof(double));
         }
         for (int64_t d = 0; d < nd; d++)
             nt->mom[d] = lasr_bc_is_fixed(bc, d) ? 0.0 : beta * nt->mom[d] + alpha * nt->R[d];
@@ -231,12 +239,15 @@ int lasr_newton_relax(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const d
                 q[d] += nt->vel[d];
     }
     const int steps = k < o->dyn_max_steps ? k + 1 : k;
+    lasr_log(ctx, LASR_LOG_DEBUG, "pseudo-dynamics: %d steps (ramp %d), slowest mode %.3g -> %.3g, residual %.3g of %.3g N, %s",
+             steps, n_ramp, nt->lam_c, nt->lam, r, ref, conv ? "converged" : "not converged");
     nt->st.iterations += steps;
     nt->st.last_iterations = steps;
     nt->st.last_residual = r;
     nt->st.last_reference = ref;
     if (st)
         return st;
+    nt->lam_call = n_lam > 0 ? exp(log_lam / n_lam) : nt->lam_c;
     *outcome = conv ? LASR_NEWTON_CONVERGED : LASR_NEWTON_NOT_CONVERGED;
     if (conv) {
         double ke = 0;

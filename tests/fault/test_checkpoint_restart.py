@@ -112,8 +112,10 @@ with h5py.File(os.path.join(ref, "checkpoint.h5"), "r") as cp, h5py.File(os.path
     cols = cp.attrs["columns"].decode().split(",")
     ref_steps = {k: r["steps"][k]["displacement"][...] for k in r["steps"]}
 with open(os.path.join(ref, "series.csv")) as f:
-    csv_lines = f.read().splitlines()[1:]
-keep = [i for i, c in enumerate(cols) if c != "cracked_facet_fraction"]
+    csv_all = f.read().splitlines()
+csv_lines = csv_all[1:]
+# the checkpoint holds every column; series.csv those the scene computes
+keep = [cols.index(c) for c in csv_all[0].split(",")]
 saved = [",".join("%.10g" % rows[r, i] for i in keep) for r in range(rows.shape[0])]
 check(saved == csv_lines, "checkpoint series rows = series.csv (%d rows)" % len(csv_lines))
 

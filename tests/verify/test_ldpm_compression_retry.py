@@ -2,7 +2,8 @@
 -8e-4 is a stall of the BFGS Newton driver, not a limit point of the equilibrium path:
 test.retry_refactor_every (src/couple/run_mech_test.c) passes it.
 
-scenarios/compression_cube_ldpm.yaml with strain steps of 2e-4 up to 1.2e-3, twice:
+scenarios/compression_cube_ldpm.yaml on the static path (solver.equilibrium: static) with
+strain steps of 2e-4 up to 1.2e-3, twice:
 A without the retry (the scene as it is), B with test.retry_refactor_every=1 (a failed
 equilibrium solved again by a driver that factorizes the law's secant every iteration).
 1. A ends at "instability" before 1.2e-3 (the stall this option is for; if A stopped failing
@@ -29,7 +30,8 @@ from lasrtest import LASR, Checks, SRC, TMP, fresh_tmp, run, series, summary
 check = Checks()
 fresh_tmp()
 scene = os.path.join(SRC, "scenarios/compression_cube_ldpm.yaml")
-common = ["--quiet", "--set", "test.strain_step=2e-4", "--set", "test.max_strain=1.2e-3"]
+common = ["--quiet", "--set", "solver.equilibrium=static", "--set", "test.strain_step=2e-4",
+          "--set", "test.max_strain=1.2e-3"]
 a_dir, b_dir = os.path.join(TMP, "a"), os.path.join(TMP, "b")
 p_a = subprocess.Popen([LASR, "run", scene, "-o", a_dir] + common, stdout=subprocess.DEVNULL,
                        stderr=subprocess.PIPE, text=True)

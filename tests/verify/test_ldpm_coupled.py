@@ -1,6 +1,6 @@
 """test_ldpm_coupled.py — coupled ASR with the cracking law (physics.mechanics: ldpm) through
-the equilibrium solver of issue 6 (BFGS on the law's hybrid tangent factorized at each
-equilibrium and every 20 iterations, line search, continuation in the eigenstrain increment).
+the default equilibrium path (pseudo-dynamic stiffness_relaxation, continuation in the
+eigenstrain increment; item 3 also through the static Newton path of issue 6).
 
 1. The small coupled scene (tests/regress/data/coupled_small.yaml, 361 particles) with
    the Cusatis 2011 law runs past the onset of cracking (about day 105) to day 135 and
@@ -15,10 +15,10 @@ equilibrium and every 20 iterations, line search, continuation in the eigenstrai
    (day 105 here), both laws give the same expansion within 2 % of the largest such
    (below the peak the Cusatis law is elastic except the few facets on the compressive
    boundary).
-3. A run whose equilibrium cannot be met (one Newton iteration allowed, no sub-increments)
-   ends with exit code 3, a message naming the time and the residual against its
-   tolerance, summary status "failed", and outputs that read back (series.csv rows,
-   result.h5).
+3. A run whose equilibrium cannot be met ends with exit code 3, a message naming the time
+   and the residual against its tolerance, summary status "failed", and outputs that read
+   back (series.csv rows, result.h5): on the static path with one Newton iteration allowed,
+   on the default pseudo-dynamic path with two pseudo steps allowed, no sub-increments.
 """
 import math
 import os
@@ -60,17 +60,19 @@ if rc == 0:
         dev = max(abs(s["eps_vol"][i] - se["eps_vol"][i]) for i in early) / scale
         check(len(early) > 0 and dev < 0.02, "same expansion as elastic before cracking (max relative difference %.3g)" % dev)
 
-# 3. a failing equilibrium ends cleanly with exit code 3
-bad = os.path.join(TMP, "fail")
-rc, err = run(["run", scene, "-o", bad, "--set", "physics.mechanics=ldpm", "--set", "solver.newton_max_iter=1",
-               "--set", "coupling.max_substeps=1"] + common)
-check(rc == 3, "exit code 3 when equilibrium is not found (got %d)" % rc)
-check("equilibrium not found at t =" in err and "tolerance" in err, "message names time and tolerance: %s" % err.strip())
-sm = summary(bad)
-check(sm["status"] == "failed", "summary status failed")
-s = series(bad)
-check(len(s.get("t_days", [])) >= 1, "series.csv readable (%d rows)" % len(s.get("t_days", [])))
-with h5py.File(os.path.join(bad, "result.h5"), "r") as f:
-    check("mesh" in f or len(f.keys()) > 0, "result.h5 readable")
+# 3. a failing equilibrium ends cleanly with exit code 3, on either path
+for path, limit in (("static", "solver.newton_max_iter=1"), ("stiffness_relaxation", "solver.dynamic_max_steps=2")):
+    bad = os.path.join(TMP, "fail_" + path)
+    rc, err = run(["run", scene, "-o", bad, "--set", "physics.mechanics=ldpm", "--set", "solver.equilibrium=" + path,
+                   "--set", limit, "--set", "coupling.max_substeps=1"] + common)
+    check(rc == 3, "%s: exit code 3 when equilibrium is not found (got %d)" % (path, rc))
+    check("equilibrium not found at t =" in err and "tolerance" in err,
+          "%s: message names time and tolerance: %s" % (path, err.strip()))
+    sm = summary(bad)
+    check(sm["status"] == "failed", "%s: summary status failed" % path)
+    s = series(bad)
+    check(len(s.get("t_days", [])) >= 1, "%s: series.csv readable (%d rows)" % (path, len(s.get("t_days", []))))
+    with h5py.File(os.path.join(bad, "result.h5"), "r") as f:
+        check("mesh" in f or len(f.keys()) > 0, "%s: result.h5 readable" % path)
 
 check.finish()

@@ -1,6 +1,7 @@
 """test_ldpm_viscous_retry.py — solver.viscous_retry: first against the default (floor) on the
 small coupled scene with the cracking law (tests/regress/data/coupled_small.yaml,
-physics.mechanics: ldpm), to day 180, where about 44 % of the facets are cracked.
+physics.mechanics: ldpm) on the static path (solver.equilibrium: static, where the viscous
+fallback lives), to day 180, where about 44 % of the facets are cracked.
 
 1. Both runs exit 0 and reach day 180. The default run converges statically everywhere
    (stats.viscous_equilibria 0: the viscous stress is only tried at the smallest
@@ -23,7 +24,7 @@ from lasrtest import Checks, SRC, TMP, fresh_tmp, run, series, summary
 check = Checks()
 fresh_tmp()
 scene = os.path.join(SRC, "tests/regress/data/coupled_small.yaml")
-common = ["--quiet", "--set", "physics.mechanics=ldpm", "--set", "time.end_days=180",
+common = ["--quiet", "--set", "physics.mechanics=ldpm", "--set", "solver.equilibrium=static", "--set", "time.end_days=180",
           "--set", "time.output_interval_days=20", "--set", "output.fields=false"]
 
 out = {}

@@ -8,8 +8,8 @@ on the mesostructure of scenarios/compression_cube_ldpm.yaml; then that compress
 twice: on the virgin specimen, and from the run's final state (initial_state.from_run: its
 checkpoint.h5 gives the displacements, the facet history and the eigenstrains, which stay
 fixed).  E is the modulus of the first 1e-4 strain step (test.E_MPa), f_c the peak of the
-converged path: both compression runs end where displacement control loses the path
-(lateral splitting), so f_c depends on the stepping; the two runs use the same stepping.
+load path (the default pseudo-dynamic path follows it into the descending branch; the two
+runs use the same stepping).
 1. The post-expansion test reads the state: test.initial_state_t_days = 140 and its
    initial cracked fraction equals the ASR run's final one (same facets, same threshold).
 2. E_after < E_before: cracks lower the stiffness.
