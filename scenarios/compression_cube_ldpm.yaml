@@ -24,6 +24,6 @@ test:
   kind: compression
   strain_step: 1.0e-4
   max_strain: 5.0e-3
-  stop_fraction: 0.8
+  stop_fraction: 0.5
   modulus_steps: 1
   max_cuts: 4

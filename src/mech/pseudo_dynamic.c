@@ -168,7 +168,7 @@ int lasr_newton_relax(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const d
     const int n_ramp = nr < 1 ? 1 : nr > 0.5 * o->dyn_max_steps ? (int)(0.5 * o->dyn_max_steps) : (int)nr;
     const int path = nt->hist_from != NULL;
     double r = 0, reac = 0, ffac = 0, ref = 0, log_lam = 0;
-    int k, conv = 0, n_lam = 0;
+    int k, conv = 0, n_lam = 0, from_rest = 0;
     for (k = 0; k < o->dyn_max_steps; k++) {
         const double s = ramp((k + 1.0) / n_ramp);
         for (int64_t f = 0; f < nf; f++)
@@ -208,8 +208,10 @@ int lasr_newton_relax(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const d
             if (!lasr_bc_is_fixed(bc, d))
                 m2 += nt->mom[d] * nt->mom[d];
         const double tol = o->dyn_rtol * ref;
+        int reset = 0;
         if (full && r <= tol) {
-            if (beta * sqrt(m2) <= tol) {
+            /* at rest: no momentum to carry, or only the impulse of the last (static) residual */
+            if (from_rest || beta * sqrt(m2) <= tol) {
                 conv = 1;
                 break;
             }
@@ -217,7 +219,9 @@ int lasr_newton_relax(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const d
              * crack) or through the equilibrium of an oscillation at full speed.  Kinetic
              * damping: stop the motion here and go on from rest. */
             memset(nt->mom, 0, (size_t)nd * sizeof(double));
+            reset = 1;
         }
+        from_rest = reset;
         for (int64_t d = 0; d < nd; d++)
             nt->mom[d] = lasr_bc_is_fixed(bc, d) ? 0.0 : beta * nt->mom[d] + alpha * nt->R[d];
         if (lumped) {
