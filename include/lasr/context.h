@@ -37,6 +37,10 @@ void lasr_error_clear(lasr_ctx *ctx);
 void lasr_log(lasr_ctx *ctx, lasr_log_level level, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 
+/* Warning line (prefixed "lasr: warning: "): about results the user must not take at face
+ * value, so printed at every log level, --quiet included. */
+void lasr_warn(lasr_ctx *ctx, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
 /* Wall-clock seconds from a monotonic clock. */
 double lasr_wtime(void);
 

@@ -43,6 +43,14 @@ void lasr_scene_chem_stats(lasr_summary *sum, const struct lasr_chem_stats *st);
 /* Newton options from solver.newton_* (src/couple/scene.c). */
 struct lasr_newton_opts;
 void lasr_scene_newton_opts(const lasr_scenario *s, struct lasr_newton_opts *o);
+/* The equilibrium driver's statistics into summary.json "stats" (src/couple/scene.c):
+ * newton_iterations (pseudo steps on a pseudo-dynamic path), factorizations, solves,
+ * law_evaluations, linear_solver, max_residual and, on a pseudo-dynamic path,
+ * equilibrium_path, pseudo_steps_per_equilibrium, max_kinetic_energy_ratio,
+ * max_static_residual_ratio and quasi_static (both maxima ≤ qs_tol); a run that was not
+ * quasi-static says so in the summary's message and in a warning on stderr. */
+struct lasr_newton;
+void lasr_scene_newton_stats(lasr_ctx *ctx, lasr_summary *sum, const struct lasr_newton *nt, double qs_tol);
 /* Generate (or read, mesostructure.source) the mesh of a scenario (src/couple/scene.c). */
 struct lasr_mesh;
 int lasr_scene_mesh(lasr_ctx *ctx, const lasr_scenario *s, lasr_timings *t,

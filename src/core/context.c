@@ -64,6 +64,18 @@ void lasr_log(lasr_ctx *ctx, lasr_log_level level, const char *fmt, ...)
     va_end(ap);
 }
 
+void lasr_warn(lasr_ctx *ctx, const char *fmt, ...)
+{
+    if (!ctx)
+        return;
+    va_list ap;
+    va_start(ap, fmt);
+    fputs("lasr: warning: ", ctx->log);
+    vfprintf(ctx->log, fmt, ap);
+    fputc('\n', ctx->log);
+    va_end(ap);
+}
+
 double lasr_wtime(void)
 {
     struct timespec ts;

@@ -597,32 +597,7 @@ static void fill_summary(lasr_ctx *ctx, coupled *c, lasr_summary *sum)
     lasr_summary_int(sum, "stats.coupling_steps", c->steps);
     lasr_summary_int(sum, "stats.equilibria", c->substeps);
     if (c->nt) {
-        const lasr_newton_stats *ns = lasr_newton_get_stats(c->nt);
-        lasr_summary_int(sum, "stats.newton_iterations", ns->iterations);
-        lasr_summary_int(sum, "stats.factorizations", ns->factorizations);
-        lasr_summary_int(sum, "stats.solves", ns->solves);
-        lasr_summary_str(sum, "stats.linear_solver", lasr_newton_linear_solver(c->nt));
-        lasr_summary_num(sum, "stats.max_residual", ns->max_residual);
-        lasr_summary_int(sum, "stats.law_evaluations", ns->evaluations);
-        if (c->dynamic) {
-            lasr_summary_str(sum, "stats.equilibrium_path", lasr_newton_equilibrium_name(c->nt));
-            lasr_summary_num(sum, "stats.pseudo_steps_per_equilibrium",
-                             ns->calls > 0 ? (double)ns->iterations / (double)ns->calls : 0.0);
-            lasr_summary_num(sum, "stats.max_kinetic_energy_ratio", ns->max_ke_ratio);
-            lasr_summary_num(sum, "stats.max_static_residual_ratio", ns->max_static_ratio);
-            const int qs = ns->max_ke_ratio <= c->qs_tol && ns->max_static_ratio <= c->qs_tol;
-            lasr_summary_bool(sum, "stats.quasi_static", qs);
-            if (!qs) {
-                char msg[400];
-                snprintf(msg, sizeof msg,
-                         "not quasi-static: an accepted state had kinetic/strain energy %.3g and static residual "
-                         "%.3g of the force scale, above solver.quasi_static_tol = %g (tighten "
-                         "solver.dynamic_rtol or lengthen solver.dynamic_ramp_periods)",
-                         ns->max_ke_ratio, ns->max_static_ratio, c->qs_tol);
-                lasr_summary_str(sum, "message", msg);
-                lasr_log(ctx, LASR_LOG_INFO, "warning: %s", msg);
-            }
-        }
+        lasr_scene_newton_stats(ctx, sum, c->nt, c->qs_tol);
         if (c->eta > 0.0) {
             lasr_summary_int(sum, "stats.viscous_equilibria", c->viscous_eq);
             lasr_summary_num(sum, "stats.max_viscosity_eta_over_dt", c->visc_max);

@@ -468,12 +468,7 @@ stats:;
     lasr_timings_add(t, "factorization", ls->t_analyze + ls->t_factor);
     lasr_timings_add(t, "solve", ns->t_solve);
     lasr_summary_int(sum, "stats.equilibria", ns->calls);
-    lasr_summary_int(sum, "stats.newton_iterations", ns->iterations);
-    lasr_summary_int(sum, "stats.factorizations", ns->factorizations);
-    lasr_summary_int(sum, "stats.solves", ns->solves);
-    lasr_summary_int(sum, "stats.law_evaluations", ns->evaluations);
-    lasr_summary_str(sum, "stats.linear_solver", lasr_newton_linear_solver(nt));
-    lasr_summary_num(sum, "stats.max_residual", ns->max_residual);
+    lasr_scene_newton_stats(ctx, sum, nt, lasr_scn_num(s, "solver.quasi_static_tol"));
     if (nt2) {
         const lasr_newton_stats *ns2 = lasr_newton_get_stats(nt2);
         const lasr_linsolve_stats *ls2 = lasr_newton_linsolve_stats(nt2);

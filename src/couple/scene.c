@@ -107,3 +107,33 @@ void lasr_scene_chem_stats(lasr_summary *sum, const lasr_chem_stats *st)
     lasr_summary_int(sum, "stats.netf", st->netf);
     lasr_summary_int(sum, "stats.nsetups", st->nsetups);
 }
+
+void lasr_scene_newton_stats(lasr_ctx *ctx, lasr_summary *sum, const lasr_newton *nt, double qs_tol)
+{
+    const lasr_newton_stats *ns = lasr_newton_get_stats(nt);
+    lasr_summary_int(sum, "stats.newton_iterations", ns->iterations);
+    lasr_summary_int(sum, "stats.factorizations", ns->factorizations);
+    lasr_summary_int(sum, "stats.solves", ns->solves);
+    lasr_summary_int(sum, "stats.law_evaluations", ns->evaluations);
+    lasr_summary_str(sum, "stats.linear_solver", lasr_newton_linear_solver(nt));
+    lasr_summary_num(sum, "stats.max_residual", ns->max_residual);
+    if (!lasr_newton_velocity(nt))
+        return;
+    lasr_summary_str(sum, "stats.equilibrium_path", lasr_newton_equilibrium_name(nt));
+    lasr_summary_num(sum, "stats.pseudo_steps_per_equilibrium",
+                     ns->calls > 0 ? (double)ns->iterations / (double)ns->calls : 0.0);
+    lasr_summary_num(sum, "stats.max_kinetic_energy_ratio", ns->max_ke_ratio);
+    lasr_summary_num(sum, "stats.max_static_residual_ratio", ns->max_static_ratio);
+    const int qs = ns->max_ke_ratio <= qs_tol && ns->max_static_ratio <= qs_tol;
+    lasr_summary_bool(sum, "stats.quasi_static", qs);
+    if (qs)
+        return;
+    char msg[400];
+    snprintf(msg, sizeof msg,
+             "not quasi-static: an accepted state had kinetic/strain energy %.3g and static residual %.3g of the "
+             "force scale, above solver.quasi_static_tol = %g (tighten solver.dynamic_rtol or lengthen "
+             "solver.dynamic_ramp_periods)",
+             ns->max_ke_ratio, ns->max_static_ratio, qs_tol);
+    lasr_summary_str(sum, "message", msg);
+    lasr_warn(ctx, "%s", msg);
+}
