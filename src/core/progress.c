@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <unistd.h>
 
+#define RATE_EVERY_S 4.0 /* with 16 samples: the rate of the last minute */
 #define PLAIN_INTERVAL_S 5.0
 #define BAR_INTERVAL_S 0.1
 #define BAR_WIDTH 30
@@ -18,6 +19,24 @@ void lasr_progress_init(lasr_progress *p, lasr_progress_mode mode, int quiet)
     p->t_start = lasr_wtime();
     p->t_last_print = -1e30;
     p->printed = 0;
+    p->s_n = p->s_next = 0;
+}
+
+double lasr_progress_eta(lasr_progress *p, double now, double t, double t_end)
+{
+    const int N = LASR_PROGRESS_RATE_SAMPLES;
+    const int newest = (p->s_next + N - 1) % N;
+    if (p->s_n == 0 || now - p->s_wall[newest] >= RATE_EVERY_S) {
+        p->s_wall[p->s_next] = now;
+        p->s_day[p->s_next] = t;
+        p->s_next = (p->s_next + 1) % N;
+        if (p->s_n < N)
+            p->s_n++;
+    }
+    const int oldest = p->s_n < N ? 0 : p->s_next;
+    if (p->s_n >= 2 && t > p->s_day[oldest] && now > p->s_wall[oldest])
+        return (now - p->s_wall[oldest]) / (t - p->s_day[oldest]) * (t_end > t ? t_end - t : 0.0);
+    return -1.0;
 }
 
 static void hms(double s, char *buf, size_t n)
@@ -37,10 +56,11 @@ void lasr_progress_update(lasr_progress *p, double t, double t_end, long step)
     double frac = t_end > 0 ? t / t_end : 1.0;
     if (frac > 1)
         frac = 1;
-    double elapsed = now - p->t_start;
+    const double elapsed = now - p->t_start;
+    const double eta_s = lasr_progress_eta(p, now, t, t_end);
     char eta[32];
-    if (frac > 1e-6)
-        hms(elapsed * (1.0 - frac) / frac, eta, sizeof eta);
+    if (eta_s >= 0)
+        hms(eta_s, eta, sizeof eta);
     else
         snprintf(eta, sizeof eta, "--:--:--");
     if (p->bar) {
