@@ -208,6 +208,7 @@ typedef struct lasr_newton_stats {
     double max_residual;      /* largest end-of-call ‖R‖ of the converged calls so far, N
                                  (a call that did not converge is reported by its outcome) */
     double t_assembly, t_factor, t_solve; /* seconds */
+    double t_residual;        /* seconds in residual evaluations (strains, facet law, f_int) */
     int64_t evaluations;      /* facet-law batches (residual evaluations), line search included */
     int64_t line_searches;    /* iterations whose step length was not 1 */
     int64_t bfgs_updates, bfgs_skipped; /* pairs stored / rejected for non-positive curvature */

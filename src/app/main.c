@@ -24,7 +24,7 @@ static const char usage[] =
     "                                                   continue a coupled run from DIR/checkpoint.h5\n"
     "  lasr check    SCENARIO.yaml [--set KEY=VALUE]...   validate only, writes nothing\n"
     "  lasr mesh     SCENARIO.yaml -o DIR [--set ...]     mesostructure only: mesh.h5, mesh.xdmf\n"
-    "  lasr study    SCENARIO.yaml -o DIR [--set ...]     error against run time (chemistry scenes)\n"
+    "  lasr study    SCENARIO.yaml -o DIR [--set ...]     error against run time\n"
     "  lasr sweep    SWEEP.yaml -o DIR [-j N] [--set ...]  many variants; under mpirun, ranks share them\n"
     "  lasr describe [SECTION|MODEL]                      every key: default, bounds, unit, doc\n"
     "  lasr --help | --version\n"

@@ -1,7 +1,8 @@
 /* keys_couple.c — scenario keys of the staggered chemo-mechanical loop (asr.md §7):
  * slow-time step control, the passive restraint of the specimen, and checkpoints (issue 8:
  * synchronisation points counted in coupling steps so that a restart is bit-identical,
- * the file written at a point once enough wall time has passed; run_coupled.c). */
+ * the file written at a point once enough wall time has passed; run_coupled.c), and the
+ * ladders of `lasr study` of a coupled scene (study_plan.c). */
 #include "lasr/schema.h"
 
 const lasr_key_def lasr_keys_couple[] = {
@@ -33,7 +34,21 @@ const lasr_key_def lasr_keys_couple[] = {
      "wall time between checkpoints: written at the first checkpoint.every_steps point after "
      "this much time since the last (0 = at every point); DIR/checkpoint.h5, continued by "
      "lasr run --restart DIR"},
+    {"study.ladder_levels", LASR_T_INT, "3", 1, 4, 0, "-", NULL,
+     "lasr study of a coupled scene: settings per ladder, coarsest first (increment 4e-4 x (1/4)^i, "
+     "cvode_rtol and dynamic_rtol 1e-3 x (1/10)^i); each reference is finer than the finest setting "
+     "(increment /10, cvode_rtol x 1e-4, dynamic_rtol /100)"},
+    {"study.increment_ladder", LASR_T_BOOL, "true", 0, 0, 0, "", NULL,
+     "lasr study of a coupled scene ladders coupling.max_eigenstrain_increment (false: the scene's "
+     "value in every run, the reference included)"},
+    {"study.cvode_rtol_ladder", LASR_T_BOOL, "true", 0, 0, 0, "", NULL,
+     "lasr study of a coupled scene ladders solver.cvode_rtol (false: the scene's value in every run)"},
+    {"study.dynamic_rtol_ladder", LASR_T_BOOL, "true", 0, 0, 0, "", NULL,
+     "lasr study of a coupled scene on a pseudo-dynamic equilibrium path (solver.equilibrium after "
+     "auto) ladders solver.dynamic_rtol (false: the scene's value in every run); such a study also "
+     "runs the reference settings on the static path (study.csv row solver.equilibrium=static)"},
     {"study.d_min_ladder", LASR_T_BOOL, "false", 0, 0, 0, "", NULL,
-     "lasr study of a coupled scene also varies d_min (2 and 1.5 times the scene's; new mesostructures)"},
+     "lasr study of a coupled scene also varies d_min (2 and 1.5 times the scene's, below d_max and at "
+     "most study.ladder_levels of them; new mesostructures; the reference keeps the scene's d_min)"},
     {NULL, 0, NULL, 0, 0, 0, NULL, NULL, NULL},
 };

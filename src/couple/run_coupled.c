@@ -596,6 +596,9 @@ static void fill_summary(lasr_ctx *ctx, coupled *c, lasr_summary *sum)
     }
     lasr_summary_int(sum, "stats.coupling_steps", c->steps);
     lasr_summary_int(sum, "stats.equilibria", c->substeps);
+    if (c->nt && c->steps > 0)
+        lasr_summary_num(sum, "stats.iterations_per_coupling_step",
+                         (double)lasr_newton_get_stats(c->nt)->iterations / (double)c->steps);
     if (c->nt) {
         lasr_scene_newton_stats(ctx, sum, c->nt, c->qs_tol);
         if (c->eta > 0.0) {
@@ -614,6 +617,7 @@ static void add_mech_timings(coupled *c, lasr_timings *t)
     lasr_timings_add(t, "assembly", ns->t_assembly);
     lasr_timings_add(t, "factorization", ns->t_factor);
     lasr_timings_add(t, "solve", ns->t_solve);
+    lasr_timings_add(t, "residual", ns->t_residual);
 }
 
 /* The loop's step control, saved in checkpoints. */

@@ -467,6 +467,7 @@ stats:;
     lasr_timings_add(t, "assembly", ns->t_assembly);
     lasr_timings_add(t, "factorization", ls->t_analyze + ls->t_factor);
     lasr_timings_add(t, "solve", ns->t_solve);
+    lasr_timings_add(t, "residual", ns->t_residual);
     lasr_summary_int(sum, "stats.equilibria", ns->calls);
     lasr_scene_newton_stats(ctx, sum, nt, lasr_scn_num(s, "solver.quasi_static_tol"));
     if (nt2) {

@@ -1,21 +1,31 @@
 /* study_coupled.c — `lasr study` of a coupled scene: error of the expansion curve against
  * run time (interface.md, "Error against run time").
  *
- * Ladders (one parameter varied at a time, the others at the scene's values):
- *   coupling.max_eigenstrain_increment  4e-4, 1e-4, 2.5e-5           (step-size control)
- *   solver.cvode_rtol                   1e-3, 1e-4, 1e-5             (chemistry accuracy)
- *   mesostructure.d_min_mm              2 d0, 1.5 d0   if study.d_min_ladder: true
- * Reference: the scene at the finest setting of every ladder at once — increment 2.5e-6,
- * rtol 1e-9, the scene's own d_min.  The error of a level is the relative L2 error of
- * eps_vol over the common output times, ‖ε − ε_ref‖₂ / ‖ε_ref‖₂.  A d_min level also
- * changes the random mesostructure, so its error mixes discretisation and sampling.
- * Every level runs in DIR/level_NN/ with series.csv and summary.json (no fields); study.csv
- * has `level, parameter, value, error, wall_s` (level 0 = reference, error 0); study.gp
- * draws error against run time on log-log axes, study.png when gnuplot is installed.
+ * The levels (study_plan.c): the reference (every ladder at its reference value), the
+ * default (the scene as given), single-parameter ladders over the coupling increment, the
+ * CVODE tolerance, on a pseudo-dynamic path the pseudo-dynamic tolerance, and optionally
+ * d_min, each held with the other ladders' parameters at their references; the combined
+ * ladder (all of them refined together); on a pseudo-dynamic path the static row (the
+ * reference settings with solver.equilibrium: static).  The error of a row is
+ * ‖ε − ε_ref‖₂ / ‖ε_ref‖₂ of eps_vol over the output times it shares with the reference
+ * (study_error.c).  A d_min level also changes the random mesostructure, so its error
+ * mixes discretisation and sampling.
+ * Every level runs in DIR/level_NN/ (NN = level) with series.csv and summary.json (no
+ * fields).  A level other than the reference that fails in the numerics (exit code 3, e.g.
+ * the static path through heavy cracking) does not stop the study: its row has status
+ * `failed` and the error over the output times it reached (t_days the last of them; NaN
+ * when it reached none past t = 0).  A failed reference, or any input, I/O, memory or
+ * interrupt failure, stops the study with that status.
+ * study.csv: `level, parameter, value, error, wall_s, status, t_days` — the first five are
+ * the interface.md contract; status ok|failed; t_days the last output time compared.
+ * summary.json: study.levels (rows), study.failed_levels, study.error_of (eps_vol),
+ * study.reference_wall_s, study.default_error, study.default_wall_s and, with the static
+ * row, study.static_error, study.static_t_days, study.static_status, study.static_wall_s.
+ * study.gp / study.png: study_plot.c.
  */
-#include "lasr/run.h"
+#include "study_coupled.h"
 
-#include "lasr/plot.h"
+#include "lasr/run.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -23,53 +33,32 @@
 #include <string.h>
 #include <sys/stat.h>
 
-typedef struct level {
-    const char *param;
-    double value;
-} level;
+#define SERIES_CAP 100000
 
-/* eps_vol column of DIR/series.csv; returns the number of rows (≤ cap), or -1. */
-static int read_eps_vol(const char *dir, double *out, int cap)
-{
-    char path[4400], line[8192];
-    snprintf(path, sizeof path, "%s/series.csv", dir);
-    FILE *f = fopen(path, "r");
-    if (!f || !fgets(line, sizeof line, f)) {
-        if (f)
-            fclose(f);
-        return -1;
-    }
-    int col = -1, k = 0;
-    for (char *tok = strtok(line, ",\n"); tok; tok = strtok(NULL, ",\n"), k++)
-        if (strcmp(tok, "eps_vol") == 0)
-            col = k;
-    int n = 0;
-    while (col >= 0 && n < cap && fgets(line, sizeof line, f)) {
-        k = 0;
-        for (char *tok = strtok(line, ",\n"); tok; tok = strtok(NULL, ",\n"), k++)
-            if (k == col)
-                out[n++] = strtod(tok, NULL);
-    }
-    fclose(f);
-    return col >= 0 ? n : -1;
-}
-
-/* Run the scene with overrides into dir; returns status, wall seconds in *wall. */
-static int run_level(lasr_ctx *ctx, const char *yaml, const char *name, int n_set, char **set,
+/* Run the scene with the level's overrides into dir and write its summary.json; returns
+ * the run's status (or the summary write's), wall seconds in *wall. */
+static int run_level(lasr_ctx *ctx, const char *yaml, const char *name, const lasr_study_level *l,
                      const char *dir, double *wall)
 {
+    char *set[LASR_STUDY_MAX_SET];
+    for (int i = 0; i < l->n_set; i++)
+        set[i] = (char *)l->set[i];
     lasr_scenario *v = NULL;
-    int rc = lasr_scenario_load_string(ctx, yaml, name, n_set, set, &v);
+    int rc = lasr_scenario_load_string(ctx, yaml, name, l->n_set, set, &v);
     if (rc)
         return rc;
     mkdir(dir, 0755);
     lasr_summary *sum = NULL;
-    lasr_summary_create(&sum);
+    if (lasr_summary_create(&sum) != LASR_OK) {
+        lasr_scenario_destroy(&v);
+        return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
+    }
     lasr_timings t = {0};
     double t0 = lasr_wtime();
     rc = lasr_run_coupled(ctx, v, dir, sum, &t, NULL);
     *wall = lasr_wtime() - t0;
     lasr_summary_str(sum, "status", rc == LASR_OK ? "ok" : "failed");
+    lasr_summary_str(sum, "message", rc == LASR_OK ? "" : ctx->message[0] ? ctx->message : lasr_status_message(rc));
     lasr_summary_num(sum, "wall_s", *wall);
     lasr_summary_timings(sum, &t);
     char path[4400];
@@ -80,124 +69,105 @@ static int run_level(lasr_ctx *ctx, const char *yaml, const char *name, int n_se
     return rc ? rc : wrc;
 }
 
-static int write_plot(lasr_ctx *ctx, const char *outdir, const char *title)
+/* A level's failure the study records and goes on from: the numerics gave up (exit code 3). */
+static int recoverable(int rc) { return rc == LASR_RETRY || rc == LASR_ERR_NUMERIC; }
+
+static void summarize(lasr_summary *sum, const lasr_study_level *l, double err, double wall,
+                      int failed, double t_end)
 {
-    char gp[4200];
-    snprintf(gp, sizeof gp, "%s/study.gp", outdir);
-    FILE *f = fopen(gp, "w");
-    if (!f)
-        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot write: %m", gp);
-    static const char *params[] = {"coupling.max_eigenstrain_increment", "solver.cvode_rtol",
-                                   "mesostructure.d_min_mm"};
-    fprintf(f, "# study.gp — error of the expansion curve against run time; `gnuplot study.gp`\n"
-               "set terminal pngcairo size 900,600 noenhanced\nset output 'study.png'\n"
-               "set datafile separator ','\nset logscale xy\nset grid\nset key top right\n"
-               "set title 'lasr study: %s'\nset xlabel 'run time (s)'\n"
-               "set ylabel 'relative L2 error of eps_vol'\nplot ", title);
-    for (int i = 0; i < 3; i++)
-        fprintf(f, "%s'study.csv' using (strcol('parameter') eq '%s' ? column('wall_s') : NaN):"
-                   "(column('error') > 0 ? column('error') : NaN) with linespoints title '%s'",
-                i ? ", \\\n     " : "", params[i], params[i]);
-    fprintf(f, "\n");
-    if (fclose(f) != 0)
-        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot write", gp);
-    if (lasr_plot_have_gnuplot()) {
-        char cmd[8600];
-        snprintf(cmd, sizeof cmd, "cd '%s' && gnuplot study.gp > /dev/null 2>&1", outdir);
-        if (system(cmd) != 0)
-            lasr_log(ctx, LASR_LOG_INFO, "gnuplot could not draw %s/study.png", outdir);
+    if (l->kind == LASR_STUDY_REFERENCE) {
+        lasr_summary_num(sum, "study.reference_wall_s", wall);
+    } else if (l->kind == LASR_STUDY_DEFAULT) {
+        lasr_summary_num(sum, "study.default_error", err);
+        lasr_summary_num(sum, "study.default_wall_s", wall);
+        lasr_summary_str(sum, "study.default_status", failed ? "failed" : "ok");
+    } else if (l->kind == LASR_STUDY_STATIC) {
+        lasr_summary_num(sum, "study.static_error", err);
+        lasr_summary_num(sum, "study.static_t_days", t_end);
+        lasr_summary_str(sum, "study.static_status", failed ? "failed" : "ok");
+        lasr_summary_num(sum, "study.static_wall_s", wall);
     }
-    return LASR_OK;
 }
 
 int lasr_study_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir, lasr_summary *sum,
                        lasr_timings *t, lasr_progress *p)
 {
-    double d0 = lasr_scn_num(s, "mesostructure.d_min_mm");
-    level lv[16];
-    int n = 0;
-    lv[n++] = (level){"reference", 0.0};
-    const double inc[] = {4e-4, 1e-4, 2.5e-5}, rtol[] = {1e-3, 1e-4, 1e-5};
-    for (int i = 0; i < 3; i++)
-        lv[n++] = (level){"coupling.max_eigenstrain_increment", inc[i]};
-    for (int i = 0; i < 3; i++)
-        lv[n++] = (level){"solver.cvode_rtol", rtol[i]};
-    if (lasr_scn_bool(s, "study.d_min_ladder")) {
-        double dmax = lasr_scn_num(s, "mesostructure.d_max_mm");
-        for (double f = 2.0; f >= 1.5; f -= 0.5)
-            if (f * d0 < dmax)
-                lv[n++] = (level){"mesostructure.d_min_mm", f * d0};
-    }
+    lasr_study_plan *plan = malloc(sizeof *plan);
     char *yaml = lasr_scn_resolved_yaml(s);
-    if (!yaml)
-        return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
-    int cap = 100000, n_ref = 0, rc = LASR_OK;
-    double *ref = malloc((size_t)cap * sizeof *ref), *cur = malloc((size_t)cap * sizeof *cur);
+    double *buf = malloc(4 * (size_t)SERIES_CAP * sizeof *buf);
     char path[4200];
     snprintf(path, sizeof path, "%s/study.csv", outdir);
-    FILE *csv = fopen(path, "w");
-    if (!ref || !cur || !csv) {
-        rc = csv ? lasr_error(ctx, LASR_ERR_NOMEM, "out of memory")
-                 : lasr_error(ctx, LASR_ERR_IO, "%s: cannot write: %m", path);
+    FILE *csv = NULL;
+    int rc = LASR_OK, n_ref = 0, n_failed = 0;
+    if (!plan || !yaml || !buf) {
+        rc = lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
         goto done;
     }
-    fprintf(csv, "level,parameter,value,error,wall_s\n");
+    double *t_ref = buf, *e_ref = buf + SERIES_CAP, *t_cur = buf + 2 * SERIES_CAP, *e_cur = buf + 3 * SERIES_CAP;
+    lasr_study_plan_build(s, plan);
+    csv = fopen(path, "w");
+    if (!csv) {
+        rc = lasr_error(ctx, LASR_ERR_IO, "%s: cannot write: %m", path);
+        goto done;
+    }
+    fprintf(csv, "level,parameter,value,error,wall_s,status,t_days\n");
     double t_total = 0.0;
-    for (int k = 0; k < n; k++) {
-        char s1[128], s2[128], s3[128], s4[64], s5[64], dir[4096];
-        char *set[5] = {s1, s2, s3, s4, s5};
-        int ns = 0;
-        snprintf(s4, sizeof s4, "output.fields=false");
-        snprintf(s5, sizeof s5, "output.plot=false");
-        if (k == 0) {
-            snprintf(s1, sizeof s1, "coupling.max_eigenstrain_increment=2.5e-6");
-            snprintf(s2, sizeof s2, "solver.cvode_rtol=1e-9");
-            set[2] = s4;
-            set[3] = s5;
-            ns = 4;
-        } else {
-            snprintf(s1, sizeof s1, "%s=%.17g", lv[k].param, lv[k].value);
-            set[1] = s4;
-            set[2] = s5;
-            ns = 3;
-        }
+    for (int k = 0; k < plan->n; k++) {
+        const lasr_study_level *l = &plan->lv[k];
+        char dir[4096];
         snprintf(dir, sizeof dir, "%.4000s/level_%02d", outdir, k);
+        if (l->kind == LASR_STUDY_LADDER)
+            lasr_log(ctx, LASR_LOG_INFO, "study level %d of %d: %s = %g", k, plan->n - 1, l->param, l->value);
+        else
+            lasr_log(ctx, LASR_LOG_INFO, "study level %d of %d: %s", k, plan->n - 1, l->param);
         double wall = 0.0;
-        lasr_log(ctx, LASR_LOG_INFO, "study level %d of %d: %s %s", k, n - 1, lv[k].param,
-                 k ? s1 : "(finest settings)");
-        rc = run_level(ctx, yaml, lasr_scn_name(s), ns, set, dir, &wall);
+        rc = run_level(ctx, yaml, lasr_scn_name(s), l, dir, &wall);
         t_total += wall;
-        if (rc)
-            goto done;
-        int m = read_eps_vol(dir, k == 0 ? ref : cur, cap);
-        if (m < 0) {
-            rc = lasr_error(ctx, LASR_ERR_IO, "%s/series.csv: cannot read eps_vol", dir);
+        int failed = rc != LASR_OK;
+        if (failed && (k == 0 || !recoverable(rc))) {
+            if (k == 0)
+                lasr_log(ctx, LASR_LOG_INFO, "study: the reference run (%s) failed; no error can be measured", dir);
             goto done;
         }
+        if (failed) {
+            lasr_log(ctx, LASR_LOG_INFO, "study level %d (%s) failed: %s; its error is over the times it reached",
+                     k, l->param, ctx->message[0] ? ctx->message : lasr_status_message(rc));
+            lasr_error_clear(ctx);
+            rc = LASR_OK;
+            n_failed++;
+        }
+        int m = lasr_study_read_series(dir, k ? t_cur : t_ref, k ? e_cur : e_ref, SERIES_CAP);
+        if (m < 0 && !failed) {
+            rc = lasr_error(ctx, LASR_ERR_IO, "%s/series.csv: cannot read t_days and eps_vol", dir);
+            goto done;
+        }
+        int n_common = 0;
         double err = 0.0;
         if (k == 0) {
-            n_ref = m;
+            n_ref = n_common = m;
         } else {
-            double num = 0.0, den = 0.0;
-            for (int i = 0; i < m && i < n_ref; i++) {
-                num += (cur[i] - ref[i]) * (cur[i] - ref[i]);
-                den += ref[i] * ref[i];
-            }
-            err = den > 0.0 ? sqrt(num / den) : sqrt(num);
+            err = m < 0 ? NAN : lasr_study_error(t_cur, e_cur, m, t_ref, e_ref, n_ref, &n_common);
         }
-        fprintf(csv, "%d,%s,%.10g,%.10g,%.6g\n", k, lv[k].param, k ? lv[k].value : 0.0, err, wall);
+        double t_end = n_common > 0 ? t_ref[n_common - 1] : NAN;
+        if (failed && n_common <= 1)
+            err = NAN;
+        fprintf(csv, "%d,%s,%.10g,%.10g,%.6g,%s,%.10g\n", k, l->param, l->value, err, wall,
+                failed ? "failed" : "ok", t_end);
         fflush(csv);
-        lasr_progress_update(p, (double)(k + 1), (double)n, k + 1);
+        summarize(sum, l, err, wall, failed, t_end);
+        lasr_progress_update(p, (double)(k + 1), (double)plan->n, k + 1);
     }
-    lasr_summary_int(sum, "study.levels", n);
+    lasr_summary_int(sum, "study.levels", plan->n);
+    lasr_summary_int(sum, "study.failed_levels", n_failed);
+    lasr_summary_str(sum, "study.error_of", "eps_vol");
     lasr_timings_add(t, "study", t_total);
 done:
     if (csv && fclose(csv) != 0 && rc == LASR_OK)
         rc = lasr_error(ctx, LASR_ERR_IO, "%s: cannot write (disk full?)", path);
     if (rc == LASR_OK)
-        rc = write_plot(ctx, outdir, lasr_scn_name(s));
-    free(ref);
-    free(cur);
+        rc = lasr_study_write_plot(ctx, outdir, lasr_scn_name(s), plan);
+    free(buf);
+    free(plan);
     free(yaml);
     return rc;
 }

@@ -13,8 +13,8 @@
  * nni, ncfn, netf, nsetups, njev, nreinit), /series/rows [n_rows, n_cols],
  * /output/field_t [n_field_steps]; with a pseudo-dynamic equilibrium (cp->dynamic)
  * /mech/velocity and /mech/momentum [n_particles, 6] and the root attribute slowest_mode;
- * /mech/newton_quality [4] (last and largest kinetic/strain energy ratio, last and largest
- * static residual ratio; absent in files of earlier builds: read as 0).  Doubles are stored as IEEE binary64, so a restored
+ * /mech/newton_extra [5] (last and largest kinetic/strain energy ratio, last and largest
+ * static residual ratio, t_residual; absent in files of earlier builds: read as 0).  Doubles are stored as IEEE binary64, so a restored
  * state is bit-identical to the saved one.
  *
  * Crash safety: written to <path>.tmp, flushed, closed, fsync'ed, renamed over <path>, and
@@ -37,7 +37,7 @@
 #endif
 
 #define FORMAT_NAME "lasr-checkpoint"
-enum { N_NEWTON_COUNTS = 10, N_NEWTON_VALUES = 6, N_NEWTON_QUALITY = 4, N_CHEM_STATS = 8 };
+enum { N_NEWTON_COUNTS = 10, N_NEWTON_VALUES = 6, N_NEWTON_EXTRA = 5, N_CHEM_STATS = 8 };
 
 static uint64_t fnv1a(uint64_t h, const void *p, size_t n)
 {
@@ -227,8 +227,9 @@ static int write_contents(hid_t f, const lasr_checkpoint *cp)
                                   ns->t_assembly,    ns->t_factor,       ns->t_solve};
     bad |= dset_write(f, "/mech/newton_counts", I, 1, N_NEWTON_COUNTS, 0, nc, "-");
     bad |= dset_write(f, "/mech/newton_values", D, 1, N_NEWTON_VALUES, 0, nv, "N, N, N, s, s, s");
-    double qv[N_NEWTON_QUALITY] = {ns->last_ke_ratio, ns->max_ke_ratio, ns->last_static_ratio, ns->max_static_ratio};
-    bad |= dset_write(f, "/mech/newton_quality", D, 1, N_NEWTON_QUALITY, 0, qv, "-");
+    double qv[N_NEWTON_EXTRA] = {ns->last_ke_ratio, ns->max_ke_ratio, ns->last_static_ratio, ns->max_static_ratio,
+                                 ns->t_residual};
+    bad |= dset_write(f, "/mech/newton_extra", D, 1, N_NEWTON_EXTRA, 0, qv, "-, -, -, -, s");
     if (cp->dynamic) {
         bad |= dset_write(f, "/mech/velocity", D, 2, cp->n_particles, 6, cp->velocity, "mm, rad per pseudo step");
         bad |= dset_write(f, "/mech/momentum", D, 2, cp->n_particles, 6, cp->momentum, "N, N mm");
@@ -408,9 +409,9 @@ int lasr_checkpoint_read(lasr_ctx *ctx, const char *path, lasr_checkpoint **out)
     double nv[N_NEWTON_VALUES];
     bad = bad || dset_read(f, "/mech/newton_counts", I, 1, N_NEWTON_COUNTS, 0, nc) < 0;
     bad = bad || dset_read(f, "/mech/newton_values", D, 1, N_NEWTON_VALUES, 0, nv) < 0;
-    double qv[N_NEWTON_QUALITY] = {0, 0, 0, 0};
-    if (!bad && H5Lexists(f, "/mech/newton_quality", H5P_DEFAULT) > 0)
-        bad = dset_read(f, "/mech/newton_quality", D, 1, N_NEWTON_QUALITY, 0, qv) < 0;
+    double qv[N_NEWTON_EXTRA] = {0, 0, 0, 0, 0};
+    if (!bad && H5Lexists(f, "/mech/newton_extra", H5P_DEFAULT) > 0)
+        bad = dset_read(f, "/mech/newton_extra", D, 1, N_NEWTON_EXTRA, 0, qv) < 0;
     cp->dynamic = !bad && H5Lexists(f, "/mech/velocity", H5P_DEFAULT) > 0;
     if (cp->dynamic) {
         bad = dset_read(f, "/mech/velocity", D, 2, cp->n_particles, 6, cp->velocity) < 0 ||
@@ -447,6 +448,7 @@ int lasr_checkpoint_read(lasr_ctx *ctx, const char *path, lasr_checkpoint **out)
     ns->max_ke_ratio = qv[1];
     ns->last_static_ratio = qv[2];
     ns->max_static_ratio = qv[3];
+    ns->t_residual = qv[4];
     lasr_chem_stats *cs = &cp->chem_stats;
     cs->nst = (long)cv[0];
     cs->nfe = (long)cv[1];

@@ -299,6 +299,7 @@ int lasr_newton_evaluate(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, cons
                          const double *eps0_N, const double *hist_from, int want_tangent,
                          double *rnorm, double *reac_norm, double *facet_norm)
 {
+    const double t0 = lasr_wtime();
     lasr_mech_strains(nt->me, q, nt->eps[0], nt->eps[1], nt->eps[2]);
     if (nt->eps_V)
         lasr_mech_facet_volumetric_strain(nt->me, q, eps0_N, nt->eps_V);
@@ -344,6 +345,7 @@ int lasr_newton_evaluate(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, cons
     }
     *rnorm = sqrt(r2);
     *reac_norm = sqrt(c2);
+    nt->st.t_residual += lasr_wtime() - t0;
     if (!isfinite(*rnorm) || !isfinite(*reac_norm))
         return lasr_error(ctx, LASR_ERR_NUMERIC, "newton: non-finite residual (facet law %s)",
                           nt->law.ops->name);
