@@ -227,7 +227,9 @@ int lasr_newton_create(lasr_ctx *ctx, const lasr_mech *me, const lasr_facet_law 
                        lasr_linsolve_kind solver, const lasr_newton_opts *o, lasr_newton **out);
 void lasr_newton_destroy(lasr_newton **nt);
 /* Equilibrium f_int(q) = f_ext with the constraints of `bc` (q[d] set to the prescribed
- * values, then Newton on the free DOFs) and eigenstrain eps0_N [n_facets] (NULL = 0).
+ * values, then Newton on the free DOFs; on a pseudo-dynamic path the prescribed values and
+ * the eigenstrain are ramped from those of q on entry and of the committed state) and
+ * eigenstrain eps0_N [n_facets] (NULL = 0).
  * q [ndof] holds the start point and returns the solution.  Returns a status (errors:
  * under-constrained → LASR_ERR_INPUT naming the free modes; singular matrix or non-finite
  * residual → LASR_ERR_NUMERIC; the law's recoverable status > 0 is passed on) and the

@@ -1,5 +1,8 @@
 /* newton.c — quasi-static equilibrium f_int(q) = f_ext by Newton's method over the facet-law
- * interface (mech.h, facet_law.h; ldpm.md §8).
+ * interface (mech.h, facet_law.h; ldpm.md §8): the static path of the equilibrium driver.
+ * With opts.equilibrium other than LASR_EQ_STATIC, lasr_newton_solve hands the call to the
+ * pseudo-dynamic path (pseudo_dynamic.c), which shares this file's residual evaluation,
+ * assembly and kept factorization (newton_impl.h).
  *
  * Dirichlet DOFs: q[d] is set to its prescribed value before the first evaluation, so every
  * correction Δq vanishes there; the matrix keeps its pattern and symmetry by zeroing row and
