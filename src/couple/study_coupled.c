@@ -16,11 +16,13 @@
  * `failed` and the error over the output times it reached (t_days the last of them; NaN
  * when it reached none past t = 0).  A failed reference, or any input, I/O, memory or
  * interrupt failure, stops the study with that status.
- * study.csv: `level, parameter, value, error, wall_s, status, t_days` — the first five are
- * the interface.md contract; status ok|failed; t_days the last output time compared.
+ * study.csv: `level, parameter, value, error, wall_s, status, t_days, cpu_s` — the first five
+ * are the interface.md contract; status ok|failed; t_days the last output time compared;
+ * cpu_s the CPU seconds of the level's run (all threads: its cost on a shared machine).
  * summary.json: study.levels (rows), study.failed_levels, study.error_of (eps_vol),
- * study.reference_wall_s, study.default_error, study.default_wall_s and, with the static
- * row, study.static_error, study.static_t_days, study.static_status, study.static_wall_s.
+ * study.reference_wall_s / _cpu_s, study.default_error, study.default_wall_s / _cpu_s,
+ * study.default_status and, with the static row, study.static_error, study.static_t_days,
+ * study.static_status, study.static_wall_s.
  * study.gp / study.png: study_plot.c.
  */
 #include "study_coupled.h"
@@ -32,13 +34,23 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <time.h>
 
 #define SERIES_CAP 100000
 
+/* CPU seconds of the process (every thread): the cost of a level on a shared machine,
+ * where the wall time also counts the other jobs. */
+static double cpu_seconds(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
 /* Run the scene with the level's overrides into dir and write its summary.json; returns
- * the run's status (or the summary write's), wall seconds in *wall. */
+ * the run's status (or the summary write's), wall and CPU seconds in *wall, *cpu. */
 static int run_level(lasr_ctx *ctx, const char *yaml, const char *name, const lasr_study_level *l,
-                     const char *dir, double *wall)
+                     const char *dir, double *wall, double *cpu)
 {
     char *set[LASR_STUDY_MAX_SET];
     for (int i = 0; i < l->n_set; i++)
@@ -54,12 +66,14 @@ static int run_level(lasr_ctx *ctx, const char *yaml, const char *name, const la
         return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
     }
     lasr_timings t = {0};
-    double t0 = lasr_wtime();
+    double t0 = lasr_wtime(), c0 = cpu_seconds();
     rc = lasr_run_coupled(ctx, v, dir, sum, &t, NULL);
     *wall = lasr_wtime() - t0;
+    *cpu = cpu_seconds() - c0;
     lasr_summary_str(sum, "status", rc == LASR_OK ? "ok" : "failed");
     lasr_summary_str(sum, "message", rc == LASR_OK ? "" : ctx->message[0] ? ctx->message : lasr_status_message(rc));
     lasr_summary_num(sum, "wall_s", *wall);
+    lasr_summary_num(sum, "cpu_s", *cpu);
     lasr_summary_timings(sum, &t);
     char path[4400];
     snprintf(path, sizeof path, "%s/summary.json", dir);
@@ -73,13 +87,15 @@ static int run_level(lasr_ctx *ctx, const char *yaml, const char *name, const la
 static int recoverable(int rc) { return rc == LASR_RETRY || rc == LASR_ERR_NUMERIC; }
 
 static void summarize(lasr_summary *sum, const lasr_study_level *l, double err, double wall,
-                      int failed, double t_end)
+                      double cpu, int failed, double t_end)
 {
     if (l->kind == LASR_STUDY_REFERENCE) {
         lasr_summary_num(sum, "study.reference_wall_s", wall);
+        lasr_summary_num(sum, "study.reference_cpu_s", cpu);
     } else if (l->kind == LASR_STUDY_DEFAULT) {
         lasr_summary_num(sum, "study.default_error", err);
         lasr_summary_num(sum, "study.default_wall_s", wall);
+        lasr_summary_num(sum, "study.default_cpu_s", cpu);
         lasr_summary_str(sum, "study.default_status", failed ? "failed" : "ok");
     } else if (l->kind == LASR_STUDY_STATIC) {
         lasr_summary_num(sum, "study.static_error", err);
@@ -110,7 +126,7 @@ int lasr_study_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
         rc = lasr_error(ctx, LASR_ERR_IO, "%s: cannot write: %m", path);
         goto done;
     }
-    fprintf(csv, "level,parameter,value,error,wall_s,status,t_days\n");
+    fprintf(csv, "level,parameter,value,error,wall_s,status,t_days,cpu_s\n");
     double t_total = 0.0;
     for (int k = 0; k < plan->n; k++) {
         const lasr_study_level *l = &plan->lv[k];
@@ -120,8 +136,8 @@ int lasr_study_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
             lasr_log(ctx, LASR_LOG_INFO, "study level %d of %d: %s = %g", k, plan->n - 1, l->param, l->value);
         else
             lasr_log(ctx, LASR_LOG_INFO, "study level %d of %d: %s", k, plan->n - 1, l->param);
-        double wall = 0.0;
-        rc = run_level(ctx, yaml, lasr_scn_name(s), l, dir, &wall);
+        double wall = 0.0, cpu = 0.0;
+        rc = run_level(ctx, yaml, lasr_scn_name(s), l, dir, &wall, &cpu);
         t_total += wall;
         int failed = rc != LASR_OK;
         if (failed && (k == 0 || !recoverable(rc))) {
@@ -151,10 +167,10 @@ int lasr_study_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
         double t_end = n_common > 0 ? t_ref[n_common - 1] : NAN;
         if (failed && n_common <= 1)
             err = NAN;
-        fprintf(csv, "%d,%s,%.10g,%.10g,%.6g,%s,%.10g\n", k, l->param, l->value, err, wall,
-                failed ? "failed" : "ok", t_end);
+        fprintf(csv, "%d,%s,%.10g,%.10g,%.6g,%s,%.10g,%.6g\n", k, l->param, l->value, err, wall,
+                failed ? "failed" : "ok", t_end, cpu);
         fflush(csv);
-        summarize(sum, l, err, wall, failed, t_end);
+        summarize(sum, l, err, wall, cpu, failed, t_end);
         lasr_progress_update(p, (double)(k + 1), (double)plan->n, k + 1);
     }
     lasr_summary_int(sum, "study.levels", plan->n);

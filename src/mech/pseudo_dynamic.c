@@ -30,9 +30,12 @@
  * a real dynamic test, and softening or snap-through is crossed by the inertia, not by a
  * static iteration); 0, every evaluation starts from the committed history (the static
  * incremental problem, solved by the pseudo-dynamics instead of Newton).
- * Converged at a state q_k when, after the ramp, ‖R(q_k)‖ ≤ dyn_rtol · ref and ‖m_{k+1}‖ ≤
- * dyn_rtol · ref (no motion left either: an undamped swing passes R = 0 at full speed),
- * ref = max(‖f_ext‖, ‖reactions‖, ‖A σ‖_facets), the force scale of the static path.
+ * Converged at a state q_k when, after the ramp, ‖R(q_k)‖ ≤ tol and β‖m_k‖ ≤ tol (no motion
+ * carried on either: an undamped swing passes R = 0 at full speed), tol = max(dyn_rtol · ref,
+ * atol), ref = max(‖f_ext‖, ‖reactions‖, ‖A σ‖_facets), the force scale of the static path.
+ * A state that is static but still moving (along a mode nothing resists, or through the
+ * equilibrium of an oscillation) has its momentum zeroed (kinetic damping) and is accepted
+ * if it is still static one step later from rest.
  * The accepted state is the evaluated q_k; its static residual ‖R‖/ref and its kinetic
  * to strain energy ratio ½ v·Pv / ½ Σ A ℓ σ·(ε − ε⁰) are reported (lasr_newton_stats).
  * The facet law is rate independent: τ enters nothing but the inertia.
@@ -207,7 +210,7 @@ int lasr_newton_relax(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const d
         for (int64_t d = 0; d < nd; d++)
             if (!lasr_bc_is_fixed(bc, d))
                 m2 += nt->mom[d] * nt->mom[d];
-        const double tol = o->dyn_rtol * ref;
+        const double tol = fmax(o->dyn_rtol * ref, o->atol); /* atol: a stress-free state has no scale */
         int reset = 0;
         if (full && r <= tol) {
             /* at rest: no momentum to carry, or only the impulse of the last (static) residual */

@@ -6,7 +6,7 @@ import os
 
 from lasrtest import series
 
-COLUMNS = ["level", "parameter", "value", "error", "wall_s", "status", "t_days"]
+COLUMNS = ["level", "parameter", "value", "error", "wall_s", "status", "t_days", "cpu_s"]
 
 
 def rows(out):
