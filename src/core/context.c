@@ -52,15 +52,22 @@ void lasr_error_clear(lasr_ctx *ctx)
     ctx->status = LASR_OK;
 }
 
+/* One line "lasr: <prefix><message>" on the context's log stream. */
+static void emit(lasr_ctx *ctx, const char *prefix, const char *fmt, va_list ap)
+{
+    fputs("lasr: ", ctx->log);
+    fputs(prefix, ctx->log);
+    vfprintf(ctx->log, fmt, ap);
+    fputc('\n', ctx->log);
+}
+
 void lasr_log(lasr_ctx *ctx, lasr_log_level level, const char *fmt, ...)
 {
     if (!ctx || level > ctx->log_level || ctx->log_level == LASR_LOG_QUIET)
         return;
     va_list ap;
     va_start(ap, fmt);
-    fputs("lasr: ", ctx->log);
-    vfprintf(ctx->log, fmt, ap);
-    fputc('\n', ctx->log);
+    emit(ctx, "", fmt, ap);
     va_end(ap);
 }
 
@@ -70,9 +77,7 @@ void lasr_warn(lasr_ctx *ctx, const char *fmt, ...)
         return;
     va_list ap;
     va_start(ap, fmt);
-    fputs("lasr: warning: ", ctx->log);
-    vfprintf(ctx->log, fmt, ap);
-    fputc('\n', ctx->log);
+    emit(ctx, "warning: ", fmt, ap);
     va_end(ap);
 }
 
