@@ -194,7 +194,7 @@ typedef struct lasr_newton_opts {
 /* method BFGS, max_iter 200, rtol 1e-8, atol 1e-10 N, etol 1e-16, line_search 4,
  * ls_tol 0.5, refactor_every 20, regularization 0, bfgs_memory 30, stall_iter 0 (the values measured
  * fastest on the ASR scenes, BENCHMARKS.md, issue 6); equilibrium STATIC, dyn_ramp_periods 1,
- * dyn_max_steps 3000, dyn_rtol 1e-5, dyn_path 1. */
+ * dyn_max_steps 20000, dyn_rtol 1e-5, dyn_path 1. */
 void lasr_newton_opts_default(lasr_newton_opts *o);
 
 /* The outcome of a call, separate from errors (status). */

@@ -67,7 +67,7 @@ const lasr_key_def lasr_keys_mech[] = {
     {"solver.dynamic_ramp_periods", LASR_T_DOUBLE, "1", 0, 1000, 0, "-", NULL,
      "pseudo-dynamic paths: the increment of the eigenstrains and prescribed displacements of an "
      "equilibrium is ramped smoothly over this many periods of the slowest pseudo-dynamic mode (0 = at once)"},
-    {"solver.dynamic_max_steps", LASR_T_INT, "3000", 1, 100000000, 0, "-", NULL,
+    {"solver.dynamic_max_steps", LASR_T_INT, "20000", 1, 100000000, 0, "-", NULL,
      "pseudo-dynamic paths: pseudo steps (facet-law batches) per equilibrium before it is given up "
      "and its increment cut"},
     {"solver.dynamic_rtol", LASR_T_DOUBLE, "1e-5", 1e-14, 1e-1, 0, "-", NULL,

@@ -76,7 +76,7 @@ void lasr_newton_opts_default(lasr_newton_opts *o)
     o->stall_iter = 0;
     o->equilibrium = LASR_EQ_STATIC;
     o->dyn_ramp_periods = 1.0;
-    o->dyn_max_steps = 3000;
+    o->dyn_max_steps = 20000;
     o->dyn_rtol = 1e-5;
     o->dyn_path = 1;
 }
