@@ -38,22 +38,23 @@ const lasr_key_def lasr_keys_mech[] = {
     {"solver.newton_bfgs_memory", LASR_T_INT, "30", 1, 1000, 0, "-", NULL,
      "bfgs: correction pairs kept (limited memory)"},
     {"solver.newton_max_iter", LASR_T_INT, "200", 1, 100000, 0, "-", NULL,
-     "Newton iterations (linear solves) per equilibrium"},
+     "static path: Newton iterations (linear solves) per equilibrium"},
     {"solver.newton_stall_iterations", LASR_T_INT, "60", 0, 100000, 0, "-", NULL,
      "coupled runs: an equilibrium whose residual has not halved within this many iterations "
      "is given up and its eigenstrain increment cut, as after newton_max_iter (not at the "
      "smallest sub-increment, coupling.max_substeps, nor with the viscous stress; mechanical "
      "test scenes: always; 0 = never)"},
     {"solver.newton_rtol", LASR_T_DOUBLE, "1e-8", 1e-15, 1e-1, 0, "-", NULL,
-     "Newton residual tolerance relative to the force scale (loads or reactions)"},
+     "static path: Newton residual tolerance relative to the force scale (loads or reactions)"},
     {"solver.viscous_time_days", LASR_T_DOUBLE, "1e-3", 0, 1, 0, "d", NULL,
-     "coupled runs with the cracking law: when an equilibrium fails at the smallest eigenstrain "
+     "static path (solver.equilibrium: static) of coupled runs with the cracking law: when an "
+     "equilibrium fails at the smallest eigenstrain "
      "sub-increment (coupling.max_substeps), it is solved with a Kelvin-Voigt viscous facet stress "
      "eta E (mechanical strain rate), eta this time (raised 4x per failed try, at most 64x): "
      "a snap-through of cracking facets then follows a rate-dependent path instead of ending "
      "the run (0 = off: exit 3); counted in summary.json stats.viscous_equilibria"},
     {"solver.viscous_retry", LASR_T_ENUM, "floor", 0, 0, 0, "", "floor|first",
-     "when the viscous stress of solver.viscous_time_days is tried: floor (only when the "
+     "static path: when the viscous stress of solver.viscous_time_days is tried: floor (only when the "
      "static equilibrium fails at the smallest sub-increment) or first (at the first failed "
      "static attempt of a step, before the increment is cut: faster through heavy cracking, "
      "more states viscous; summary.json stats.viscous_equilibria, stats.max_viscous_force_ratio)"},
