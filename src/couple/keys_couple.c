@@ -35,7 +35,7 @@ const lasr_key_def lasr_keys_couple[] = {
      "this much time since the last (0 = at every point); DIR/checkpoint.h5, continued by "
      "lasr run --restart DIR"},
     {"study.ladder_levels", LASR_T_INT, "3", 1, 4, 0, "-", NULL,
-     "lasr study of a coupled scene: settings per ladder, coarsest first (increment 4e-4 x (1/4)^i, "
+     "lasr study of a coupled scene: settings per ladder, coarsest first (increment 1e-4 x (1/2)^i, "
      "cvode_rtol and dynamic_rtol 1e-3 x (1/10)^i); each reference is finer than the finest setting "
      "(increment /10, cvode_rtol x 1e-4, dynamic_rtol /100)"},
     {"study.increment_ladder", LASR_T_BOOL, "true", 0, 0, 0, "", NULL,

@@ -115,6 +115,7 @@ int lasr_study_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
     snprintf(path, sizeof path, "%s/study.csv", outdir);
     FILE *csv = NULL;
     int rc = LASR_OK, n_ref = 0, n_failed = 0;
+    double ref_wall = 0.0;
     if (!plan || !yaml || !buf) {
         rc = lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
         goto done;
@@ -161,6 +162,7 @@ int lasr_study_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
         double err = 0.0;
         if (k == 0) {
             n_ref = n_common = m;
+            ref_wall = wall;
         } else {
             err = m < 0 ? NAN : lasr_study_error(t_cur, e_cur, m, t_ref, e_ref, n_ref, &n_common);
         }
@@ -181,7 +183,7 @@ done:
     if (csv && fclose(csv) != 0 && rc == LASR_OK)
         rc = lasr_error(ctx, LASR_ERR_IO, "%s: cannot write (disk full?)", path);
     if (rc == LASR_OK)
-        rc = lasr_study_write_plot(ctx, outdir, lasr_scn_name(s), plan);
+        rc = lasr_study_write_plot(ctx, outdir, lasr_scn_name(s), plan, ref_wall);
     free(buf);
     free(plan);
     free(yaml);

@@ -52,8 +52,9 @@ double lasr_study_error(const double *t, const double *eps, int n, const double 
                         const double *eps_ref, int n_ref, int *n_common);
 
 /* DIR/study.gp (and study.png with gnuplot): error against run time, one curve per ladder
- * of the plan, single points for the default and static rows. */
+ * of the plan, single points for the default and static rows, the reference's run time
+ * ref_wall (s) as a vertical line. */
 int lasr_study_write_plot(lasr_ctx *ctx, const char *outdir, const char *title,
-                          const lasr_study_plan *plan);
+                          const lasr_study_plan *plan, double ref_wall);
 
 #endif

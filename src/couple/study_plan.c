@@ -2,15 +2,17 @@
  *
  * Ladders, n = study.ladder_levels settings each, coarsest first, v_i = c · r^i
  * (i = 0 … n−1), and a reference value finer than the finest setting by a fixed factor f:
- *   coupling.max_eigenstrain_increment  c 4e-4, r 1/4,  ref = v_{n−1}/10    study.increment_ladder
+ *   coupling.max_eigenstrain_increment  c 1e-4, r 1/2,  ref = v_{n−1}/10    study.increment_ladder
  *   solver.cvode_rtol                   c 1e-3, r 1/10, ref = v_{n−1}·1e-4  study.cvode_rtol_ladder
  *   solver.dynamic_rtol                 c 1e-3, r 1/10, ref = v_{n−1}/100   study.dynamic_rtol_ladder,
  *                                       only on a pseudo-dynamic path (solver.equilibrium
  *                                       after the auto rule, lasr_scene_newton_opts)
  *   mesostructure.d_min_mm              2 d0, 1.5 d0 (those < d_max, at most n),
  *                                       ref = d0, the scene's own            study.d_min_ladder
- * (n = 3: increments 4e-4, 1e-4, 2.5e-5 against 2.5e-6; rtol 1e-3 … 1e-5 against 1e-9;
- * dynamic_rtol 1e-3 … 1e-5 against 1e-7.)  A ladder that is off leaves its parameter at the
+ * (n = 3: increments 1e-4, 5e-5, 2.5e-5 against 2.5e-6; rtol 1e-3 … 1e-5 against 1e-9;
+ * dynamic_rtol 1e-3 … 1e-5 against 1e-7.)  The increment ladder starts at 1e-4 because a
+ * coarser target is not what sets the step: coupling.dt_max_days and the output times
+ * cap it there, and two settings that take the same steps are one level.  A ladder that is off leaves its parameter at the
  * scene's value in every run, the reference included.
  * Rows, in run order (level = row index):
  *   reference  every ladder at its reference value;
@@ -85,7 +87,7 @@ void lasr_study_plan_build(const lasr_scenario *s, lasr_study_plan *plan)
     ladder lad[4];
     int na = 0;
     if (lasr_scn_bool(s, "study.increment_ladder"))
-        geometric(&lad[na++], "coupling.max_eigenstrain_increment", n, 4e-4, 0.25, 0.1);
+        geometric(&lad[na++], "coupling.max_eigenstrain_increment", n, 1e-4, 0.5, 0.1);
     if (lasr_scn_bool(s, "study.cvode_rtol_ladder"))
         geometric(&lad[na++], "solver.cvode_rtol", n, 1e-3, 0.1, 1e-4);
     if (plan->pseudo && lasr_scn_bool(s, "study.dynamic_rtol_ladder"))

@@ -2,8 +2,8 @@
  * study.csv against its run time on log-log axes.  One curve (lines and points, in ladder
  * order) per parameter that has ladder rows in the plan, one for the combined ladder when
  * the plan has it, and single labelled points for the default row and the static row; a
- * ladder without rows gets no curve and no legend entry.  The reference (error 0) and
- * rows without an error (NaN) fall off the log axis.  study.png is drawn when gnuplot is
+ * ladder without rows gets no curve and no legend entry.  The reference (error 0) is a dashed
+ * vertical line at its run time; rows without an error (NaN) fall off the log axis.  study.png is drawn when gnuplot is
  * on PATH.
  */
 #include "study_coupled.h"
@@ -38,7 +38,8 @@ static void point(FILE *f, const char *param, const char *title, int pt, const c
             sep, param, pt, title);
 }
 
-int lasr_study_write_plot(lasr_ctx *ctx, const char *outdir, const char *title, const lasr_study_plan *plan)
+int lasr_study_write_plot(lasr_ctx *ctx, const char *outdir, const char *title, const lasr_study_plan *plan,
+                          double ref_wall)
 {
     char gp[4200];
     snprintf(gp, sizeof gp, "%s/study.gp", outdir);
@@ -47,9 +48,13 @@ int lasr_study_write_plot(lasr_ctx *ctx, const char *outdir, const char *title, 
         return lasr_error(ctx, LASR_ERR_IO, "%s: cannot write: %m", gp);
     fprintf(f, "# study.gp — error of the expansion curve against run time; `gnuplot study.gp`\n"
                "set terminal pngcairo size 900,600 noenhanced\nset output 'study.png'\n"
-               "set datafile separator ','\nset datafile missing 'nan'\nset logscale xy\nset grid\n"
+               "set datafile separator ','\nset datafile missing 'nan'\nset logscale xy\nset format y '%%.0e'\nset grid\n"
                "set key top right\nset title 'lasr study: %s'\nset xlabel 'run time (s)'\n"
-               "set ylabel 'relative L2 error of eps_vol against the reference'\nplot ", title);
+               "set ylabel 'relative L2 error of eps_vol against the reference'\n", title);
+    if (ref_wall > 0.0)
+        fprintf(f, "set arrow from %.6g, graph 0 to %.6g, graph 1 nohead dashtype 2\n"
+                   "set label 'reference' at %.6g, graph 0.03 offset 0.5,0\n", ref_wall, ref_wall, ref_wall);
+    fprintf(f, "plot ");
     const char *par[LASR_STUDY_MAX_LEVELS];
     int n = curves(plan, par);
     const char *sep = "";

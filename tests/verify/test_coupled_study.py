@@ -6,7 +6,8 @@
    scene as given), three settings of each of the coupling-increment and CVODE-tolerance
    ladders (coarsest first, the values of study_plan.c's banner) and three combined steps;
    no solver.dynamic_rtol ladder and no static row (the elastic law's path is static) and no
-   d_min ladder (study.d_min_ladder is off).
+   d_min rows although study.d_min_ladder is on (2 d0 = 16 mm and 1.5 d0 = 12 mm are not
+   below d_max = 12 mm: the ladder has no settings).
 2. Identity: every row's error equals the relative L2 error of its eps_vol curve against the
    reference's, recomputed here from the level folders' series.csv (rtol 1e-6: the CSV's
    10-digit rounding), and summary.json study.default_error is the default row's.
@@ -19,7 +20,8 @@
    ladder's errors stay below 1e-6, i.e. no CVODE error floor (the scene's rtol 1e-6) masks
    them, which was the issue with ladders held at the scene's defaults.
 4. study.gp draws one curve per ladder with rows, the combined ladder and the default
-   point, and no curve (no legend entry) for the ladders without rows.
+   point, and no curve (no legend entry) for the ladders without rows (d_min, requested but
+   empty; dynamic_rtol; the static row).
 5. A study whose reference fails stops: the elastic law on a pseudo-dynamic path with two
    pseudo steps per equilibrium and no sub-increments exits with code 3, summary status
    failed.
@@ -37,7 +39,8 @@ check = Checks()
 fresh_tmp()
 scene = os.path.join(SRC, "tests/regress/data/coupled_small.yaml")
 out = os.path.join(TMP, "study")
-rc, _ = run(["study", scene, "-o", out, "--quiet", "--set", "time.end_days=120"], check, "lasr study")
+rc, _ = run(["study", scene, "-o", out, "--quiet", "--set", "time.end_days=120", "--set", "study.d_min_ladder=true"],
+            check, "lasr study")
 if rc == 0:
     # 1. columns and rows
     table = rows(out)
@@ -49,7 +52,7 @@ if rc == 0:
     inc = ladder(table, "coupling.max_eigenstrain_increment")
     cvode = ladder(table, "solver.cvode_rtol")
     comb = ladder(table, "combined")
-    check([float(r["value"]) for r in inc] == [4e-4, 1e-4, 2.5e-5], "increment ladder values")
+    check([float(r["value"]) for r in inc] == [1e-4, 5e-5, 2.5e-5], "increment ladder values")
     check([float(r["value"]) for r in cvode] == [1e-3, 1e-4, 1e-5], "cvode_rtol ladder values")
     check([float(r["value"]) for r in comb] == [1, 2, 3], "combined steps 1..3")
     check(not ladder(table, "solver.dynamic_rtol") and not ladder(table, "solver.equilibrium=static"),

@@ -1,26 +1,29 @@
 """test_ldpm_study.py — `lasr study` of a coupled scene with the cracking law on the default
 (pseudo-dynamic) equilibrium path: tests/regress/data/coupled_small.yaml with
-physics.mechanics=ldpm to day 150 (cracking from about day 105), two settings per ladder,
-no CVODE ladder (study.cvode_rtol_ladder=false: the chemistry is the elastic test's), so that
-the study stays short (study_plan.c, study_coupled.c).
+physics.mechanics=ldpm to day 150 (cracking from about day 105), two settings per ladder and
+only the solver.dynamic_rtol ladder (study.increment_ladder=false, study.cvode_rtol_ladder=false:
+the coupling increment and the CVODE tolerance stay at the scene's values in every run, so the
+study stays short; test_coupled_study.py covers those ladders and the combined one;
+study_plan.c, study_coupled.c).
 
-1. The rows: reference, default, the increment ladder (4e-4, 1e-4; reference 1e-5), the
-   solver.dynamic_rtol ladder (1e-3, 1e-4; reference 1e-6), two combined steps and the
-   static row (the reference settings with solver.equilibrium=static); every error equals
-   the one recomputed from the level folders' series.csv over the common output times
-   (rtol 1e-6, the CSV's rounding), and summary.json's study.default_error and
-   study.static_error are the rows'.
+1. The rows: reference (dynamic_rtol 1e-6), default, the solver.dynamic_rtol ladder (1e-3,
+   1e-4) and the static row (the reference settings with solver.equilibrium=static), no
+   combined ladder (one ladder only); every error equals the one recomputed from the level
+   folders' series.csv over the common output times (rtol 1e-6, the CSV's rounding), and
+   summary.json's study.default_error and study.static_error are the rows'.
 2. The acceptance of the pseudo-dynamic path: up to the last day the static path reached
-   (t_days of its row; all of it here), the pseudo-dynamic reference agrees with the static
-   path within 1 % (relative L2 error of eps_vol), and the default settings agree with the
-   reference within 2 %.
+   (t_days of its row; past the onset of cracking), the pseudo-dynamic reference agrees with
+   the static path within 1 % (relative L2 error of eps_vol), and the default settings agree
+   with the reference within 2 % (here the default differs from the reference in
+   dynamic_rtol only).
 3. The solver.dynamic_rtol ladder converges: its error falls strictly from 1e-3 to 1e-4.
 4. A level that fails does not stop the study: with solver.newton_max_iter=1 the static path
    (and only it: the pseudo-dynamic path takes no Newton iterations) fails once the facets
    crack; the study exits 0, the static row has status failed, t_days the last output day it
    reached (before the end), and the error over those days, equal to the recomputed one;
-   summary study.failed_levels 1, study.static_status failed.  With every ladder off the
-   reference and the default are the same settings: default error exactly 0.
+   summary study.failed_levels 1, study.static_status failed, the level's summary.json says
+   why.  With every ladder off the reference and the default are the same settings: default
+   error exactly 0.
 """
 import json
 import math
@@ -36,15 +39,15 @@ fresh_tmp()
 scene = os.path.join(SRC, "tests/regress/data/coupled_small.yaml")
 common = ["--quiet", "--set", "physics.mechanics=ldpm", "--set", "time.end_days=150"]
 out = os.path.join(TMP, "study")
-rc, _ = run(["study", scene, "-o", out, "--set", "study.ladder_levels=2", "--set", "study.cvode_rtol_ladder=false"]
-            + common, check, "lasr study (ldpm)")
+rc, _ = run(["study", scene, "-o", out, "--set", "study.ladder_levels=2", "--set", "study.increment_ladder=false",
+             "--set", "study.cvode_rtol_ladder=false"] + common, check, "lasr study (ldpm)")
 if rc == 0:
     # 1. rows and identities
     table = rows(out)
     check(header(out) == COLUMNS, "study.csv columns %s" % header(out))
     check([r["parameter"] for r in table] ==
-          ["reference", "default"] + ["coupling.max_eigenstrain_increment"] * 2 + ["solver.dynamic_rtol"] * 2
-          + ["combined"] * 2 + ["solver.equilibrium=static"], "rows: %s" % [r["parameter"] for r in table])
+          ["reference", "default"] + ["solver.dynamic_rtol"] * 2 + ["solver.equilibrium=static"],
+          "rows: %s" % [r["parameter"] for r in table])
     dyn = ladder(table, "solver.dynamic_rtol")
     check([float(r["value"]) for r in dyn] == [1e-3, 1e-4], "dynamic_rtol ladder values")
     for r in table[1:]:
