@@ -8,8 +8,11 @@
  * exits with 128 + signal number (130 for SIGINT, 143 for SIGTERM), as shells expect
  * (lasr_status_exit_code(LASR_INTERRUPTED) returns that code).
  *
- * A second signal while the first is being honoured takes the default action at once
- * (the process dies), so a stuck run can always be stopped with a second Ctrl-C.
+ * Signals within one second of the first count as one (`timeout` and batch schedulers
+ * send a stop to the process and to its process group).  A second signal after that,
+ * while the first is being honoured, takes the default action at once (the process
+ * dies), so a stuck run can always be stopped with a second Ctrl-C; it still leaves a
+ * minimal summary.json and no temporary files in the registered output folder.
  *
  * Typical use in a loop:
  *     for (step...) {
@@ -41,6 +44,16 @@ struct lasr_ctx;
 /* Record "interrupted by SIGINT at t = <t_days> days; outputs hold every completed
  * step" in ctx (first error wins, lasr_error) and return LASR_INTERRUPTED. */
 int lasr_interrupt_stop(struct lasr_ctx *ctx, double t_days);
+
+/* Register the output folder of the run in this process: a stop at once (a second
+ * signal, more than a second after the first) then writes DIR/summary.json with status
+ * "interrupted" and the signal, if there is none yet, and removes DIR's temporary output
+ * files (lasr_output_tmp_names).  Call before the run starts writing. */
+void lasr_interrupt_set_outdir(const char *dir);
+/* Remove the temporary output files a killed run may have left in dir (a new start). */
+void lasr_remove_stale_tmp(const char *dir);
+/* The temporary files of lasr's outputs, NULL-terminated. */
+extern const char *const lasr_output_tmp_names[];
 
 /* Forget a recorded signal (tests).  Does not uninstall the handlers. */
 void lasr_interrupt_clear(void);

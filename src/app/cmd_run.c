@@ -8,6 +8,7 @@
  * and summary.json is removed first (it is rewritten at the end).  A folder whose
  * checkpoint is final and that has its summary.json holds a finished run: refused. */
 #include "cli.h"
+#include "lasr/interrupt.h"
 #include "lasr/checkpoint.h"
 #include "lasr/run.h"
 
@@ -26,6 +27,8 @@ static int execute(lasr_ctx *ctx, const lasr_cli *cli, const lasr_scenario *s, r
     lasr_timings t = {0};
     lasr_progress p;
     lasr_progress_init(&p, cli->progress, cli->quiet);
+    lasr_remove_stale_tmp(dir);
+    lasr_interrupt_set_outdir(dir);
     lasr_summary_str(sum, "status", "ok");
     lasr_summary_str(sum, "message", "");
     lasr_summary_str(sum, "lasr_version", LASR_VERSION);

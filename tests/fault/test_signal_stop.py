@@ -10,13 +10,21 @@ once the run has written a few rows of a series far too long to finish in the te
   - series.csv: a header and complete rows only (same column count, final newline);
   - coupled: result.h5 has the HDF5 signature and h5dump opens it (when installed),
     with one /steps group per output row; no *.tmp file is left.
+One stop sent twice (the way `timeout` and batch schedulers send it, to the process
+and to its process group):
+  - SIGINT then SIGTERM 50 ms later count as one stop: a clean stop as above (exit code
+    130 or 143: which of the two is handled first is not fixed, a process signal goes to
+    any thread), summary status "interrupted";
+  - `timeout 4 lasr run ...` from a non-interactive shell (bash -c), on the small coupled
+    scene with the cracking law (the stop lands inside an equilibrium): timeout's exit
+    code 124, summary.json status "interrupted" naming SIGTERM, no *.tmp file.
 Hard stops, whose outputs must still be valid (complete rows; summary.json absent or
 complete; result.h5 absent or opening):
-  - a second signal right after the first (SIGINT then SIGTERM: two signals of one
-    kind sent back to back would merge into one pending signal): the default action,
-    the process dies by a signal at once, by SIGTERM or SIGINT (a process signal goes to
-    any thread that does not block it, and the sanitizer runtime, OpenMP or OpenMPI may
-    have threads, so which of the two is handled first is not fixed);
+  - a second signal more than a second after the first, while the run is still busy (a
+    mesostructure of about 10^5 particles being generated, before the first loop step
+    can honour the first signal): the process dies by that signal at once, and leaves a
+    minimal summary.json (status "interrupted", "signal" naming the second signal) and no
+    *.tmp file;
   - SIGKILL at three moments of a coupled run.
 """
 import json
@@ -167,16 +175,60 @@ def valid_after_kill(out, what):
         h5_steps(h5, what)
 
 
-# -- a second signal: immediate default action ------------------------------------------
+# -- one stop delivered twice: counted once ----------------------------------------------
 out = os.path.join(tmp, "twice")
 p = start(coupled, out, COUPLED_LONG, 3)
 if p is not None:
     p.send_signal(signal.SIGINT)
+    time.sleep(0.05)  # after the first handler has run: no merging into one pending signal
     p.send_signal(signal.SIGTERM)
-    rc, err = wait(p, "second signal")
-    check(rc in (-signal.SIGTERM, -signal.SIGINT),
-          "second signal: the process dies by SIGTERM or SIGINT (got %d): %s" % (rc, err.strip()))
-    valid_after_kill(out, "second signal")
+    rc, err = wait(p, "two signals at once")
+    check(rc in (130, 143), "two signals at once: one clean stop, exit 130 or 143 (got %d): %s" % (rc, err.strip()))
+    try:
+        st = json.load(open(os.path.join(out, "summary.json"))).get("status")
+    except (OSError, ValueError) as e:
+        st = str(e)
+    check(st == "interrupted", "two signals at once: status interrupted (%s)" % st)
+    no_tmp(out, "two signals at once")
+
+out = os.path.join(tmp, "timeout")
+r = subprocess.run(["bash", "-c", "timeout 4 '%s' run '%s' -o '%s' --quiet --set physics.mechanics=ldpm "
+                    "--set output.fields=false %s" % (LASR, coupled, out, " ".join(COUPLED_LONG))],
+                   capture_output=True, text=True, timeout=60)
+check(r.returncode == 124, "timeout: its exit code 124 (got %d): %s" % (r.returncode, r.stderr.strip()))
+try:
+    sj = json.load(open(os.path.join(out, "summary.json")))
+except (OSError, ValueError) as e:
+    sj = {"error": str(e)}
+check(sj.get("status") == "interrupted" and "SIGTERM" in sj.get("message", ""),
+      "timeout: summary.json interrupted by SIGTERM: %r" % sj)
+no_tmp(out, "timeout")
+
+# -- a second signal later on: immediate default action, minimal summary ------------------
+out = os.path.join(tmp, "second")
+p = subprocess.Popen([LASR, "run", coupled, "-o", out, "--quiet", "--set", "mesostructure.d_min_mm=2",
+                      "--set", "mesostructure.d_max_mm=4", "--set", "specimen.size_mm=[100,100,100]"] + COUPLED_LONG,
+                     stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+t0 = time.time()
+while not os.path.isdir(out) and p.poll() is None and time.time() - t0 < 10:
+    time.sleep(0.01)
+time.sleep(0.3)
+p.send_signal(signal.SIGTERM)
+time.sleep(1.5)
+busy = p.poll() is None
+check(busy, "second signal: the run is still busy 1.5 s after the first (generating its mesh)")
+p.send_signal(signal.SIGINT)
+rc, err = wait(p, "second signal")
+if busy:
+    check(rc == -signal.SIGINT, "second signal: the process dies by SIGINT at once (got %d): %s" % (rc, err.strip()))
+    try:
+        sj = json.load(open(os.path.join(out, "summary.json")))
+    except (OSError, ValueError) as e:
+        sj = {"error": str(e)}
+    check(sj.get("status") == "interrupted" and sj.get("signal") == "SIGINT",
+          "second signal: minimal summary.json naming it: %r" % sj)
+    left = [f for f in os.listdir(out) if f.endswith(".tmp") or f.endswith(".pub")]
+    check(not left, "second signal: no temporary file left: %r" % left)
 
 # -- SIGKILL at several moments ---------------------------------------------------------
 for k, delay in enumerate((0.0, 0.13, 0.37)):

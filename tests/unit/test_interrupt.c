@@ -4,8 +4,10 @@
  * (the process lives on); the exit code is 128 + signal (130 SIGINT, 143 SIGTERM, the
  * shell convention) and lasr_status_exit_code(LASR_INTERRUPTED) returns it; the status
  * is negative (so "stop on < 0" paths propagate it) and has its name; the message of
- * lasr_interrupt_stop names the signal and the time; a second signal, in a forked
- * child, takes the default action (the child dies by that very signal). */
+ * lasr_interrupt_stop names the signal and the time; in a forked child a second signal
+ * within a second of the first is the same stop (the child lives on), a second signal
+ * after that takes the default action (the child dies by that very signal) and leaves in
+ * the registered output folder a minimal summary.json naming it and no temporary file. */
 #define _POSIX_C_SOURCE 200809L
 #include "testlib.h"
 
@@ -14,27 +16,59 @@
 #include "lasr/status.h"
 
 #include <signal.h>
+#include <stdio.h>
+#include <time.h>
 #include <string.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-/* Fork a child that installs the handlers and raises first then second; returns the
- * wait status. */
-static int child_two_signals(int first, int second)
+/* Fork a child that installs the handlers, registers dir as its output folder (with a
+ * stale result.h5.tmp in it), raises first, waits delay_ms, then raises second; returns
+ * the wait status. */
+static int child_two_signals(int first, int second, int delay_ms, const char *dir)
 {
     pid_t pid = fork();
     if (pid == 0) {
         if (lasr_interrupt_install() != LASR_OK)
             _exit(10);
+        char tmp[4200];
+        snprintf(tmp, sizeof tmp, "%s/result.h5.tmp", dir);
+        FILE *f = fopen(tmp, "w");
+        if (f)
+            fclose(f);
+        lasr_interrupt_set_outdir(dir);
         raise(first);
         if (lasr_interrupt_requested() != first)
             _exit(11);
+        struct timespec ts = {delay_ms / 1000, (long)(delay_ms % 1000) * 1000000L};
+        nanosleep(&ts, NULL);
         raise(second);
         _exit(12); /* reached only if the second signal did not kill */
     }
     int st = 0;
     waitpid(pid, &st, 0);
     return st;
+}
+
+/* The minimal summary.json of a stop at once names the signal; no temporary file left. */
+static void check_minimal_summary(const char *dir, const char *sig)
+{
+    char path[4200], text[2048] = "";
+    snprintf(path, sizeof path, "%s/summary.json", dir);
+    FILE *f = fopen(path, "r");
+    CHECK(f != NULL);
+    if (f) {
+        size_t n = fread(text, 1, sizeof text - 1, f);
+        text[n] = '\0';
+        fclose(f);
+    }
+    char want[64];
+    snprintf(want, sizeof want, "\"signal\": \"%s\"", sig);
+    CHECK(strstr(text, "\"status\": \"interrupted\"") != NULL && strstr(text, want) != NULL);
+    snprintf(path, sizeof path, "%s/result.h5.tmp", dir);
+    CHECK(access(path, F_OK) != 0);
+    snprintf(path, sizeof path, "%s/summary.json", dir);
+    unlink(path);
 }
 
 int main(void)
@@ -70,11 +104,21 @@ int main(void)
     lasr_interrupt_raise(SIGKILL); /* not a stop signal: ignored */
     CHECK(lasr_interrupt_requested() == 0);
 
-    int st = child_two_signals(SIGINT, SIGINT);
+    const char *dir = lasr_test_tmpdir();
+    /* within the one-second window: the same stop (the child lives on to its _exit(12)) */
+    int st = child_two_signals(SIGTERM, SIGTERM, 50, dir);
+    CHECK(WIFEXITED(st) && WEXITSTATUS(st) == 12);
+    st = child_two_signals(SIGINT, SIGTERM, 0, dir);
+    CHECK(WIFEXITED(st) && WEXITSTATUS(st) == 12);
+    /* after it: the second signal's default action, with the minimal summary */
+    st = child_two_signals(SIGINT, SIGINT, 1100, dir);
     CHECK(WIFSIGNALED(st) && WTERMSIG(st) == SIGINT);
-    st = child_two_signals(SIGTERM, SIGINT);
+    check_minimal_summary(dir, "SIGINT");
+    st = child_two_signals(SIGTERM, SIGINT, 1100, dir);
     CHECK(WIFSIGNALED(st) && WTERMSIG(st) == SIGINT);
-    st = child_two_signals(SIGINT, SIGTERM);
+    check_minimal_summary(dir, "SIGINT");
+    st = child_two_signals(SIGINT, SIGTERM, 1100, dir);
     CHECK(WIFSIGNALED(st) && WTERMSIG(st) == SIGTERM);
+    check_minimal_summary(dir, "SIGTERM");
     return lasr_test_finish();
 }
