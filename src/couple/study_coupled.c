@@ -22,7 +22,7 @@
  * summary.json: study.levels (rows), study.failed_levels, study.error_of (eps_vol),
  * study.reference_wall_s / _cpu_s, study.default_error, study.default_wall_s / _cpu_s,
  * study.default_status and, with the static row, study.static_error, study.static_t_days,
- * study.static_status, study.static_wall_s.
+ * study.static_status, study.static_wall_s / _cpu_s.
  * study.gp / study.png: study_plot.c.
  */
 #include "study_coupled.h"
@@ -102,6 +102,7 @@ static void summarize(lasr_summary *sum, const lasr_study_level *l, double err, 
         lasr_summary_num(sum, "study.static_t_days", t_end);
         lasr_summary_str(sum, "study.static_status", failed ? "failed" : "ok");
         lasr_summary_num(sum, "study.static_wall_s", wall);
+        lasr_summary_num(sum, "study.static_cpu_s", cpu);
     }
 }
 
