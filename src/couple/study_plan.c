@@ -11,9 +11,9 @@
  *                                       ref = d0, the scene's own            study.d_min_ladder
  * (n = 3: increments 1e-4, 5e-5, 2.5e-5 against 2.5e-6; rtol 1e-3 … 1e-5 against 1e-9;
  * dynamic_rtol 1e-3 … 1e-5 against 1e-7.)  The increment ladder starts at 1e-4 because a
- * coarser target is not what sets the step: coupling.dt_max_days and the output times
- * cap it there, and two settings that take the same steps are one level.  A ladder that is off leaves its parameter at the
- * scene's value in every run, the reference included.
+ * coarser target is not what sets the step: coupling.dt_max_days and the output times cap
+ * it there, and two settings that take the same steps are one level.  A ladder that is off
+ * leaves its parameter at the scene's value in every run, the reference included.
  * Rows, in run order (level = row index):
  *   reference  every ladder at its reference value;
  *   default    the scene exactly as given (what a user's run costs and how far it is off);

@@ -2,9 +2,9 @@
  * study.csv against its run time on log-log axes.  One curve (lines and points, in ladder
  * order) per parameter that has ladder rows in the plan, one for the combined ladder when
  * the plan has it, and single labelled points for the default row and the static row; a
- * ladder without rows gets no curve and no legend entry.  The reference (error 0) is a dashed
- * vertical line at its run time; rows without an error (NaN) fall off the log axis.  study.png is drawn when gnuplot is
- * on PATH.
+ * ladder without rows gets no curve and no legend entry.  The reference (error 0) is a
+ * dashed vertical line at its run time; rows without an error (NaN) fall off the log axis.
+ * study.png is drawn when gnuplot is on PATH.
  */
 #include "study_coupled.h"
 
