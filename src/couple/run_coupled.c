@@ -109,6 +109,7 @@ typedef struct coupled {
     double sigma;           /* loading.axial_stress_MPa */
     int rigid_platen;       /* loading.axial_platen resolved to rigid */
     double platen_F;        /* target reaction of the top face, −σA (N) */
+    double free_strain_inc; /* Aℓ-weighted mean eigenstrain increment of the step: the platen's predictor */
     double platen_k0;       /* first secant slope 0.6 E0 A / H (N/mm) */
     int64_t platen_node;    /* a top-face particle: its u_z is the platen's U */
     double eps_ref[3];      /* specimen strain of the loaded state at t = 0 */
@@ -233,11 +234,13 @@ static int setup_rigid_platen(lasr_ctx *ctx, const lasr_scenario *s, coupled *c,
     return lasr_bc_platen(ctx, c->bc, m, LASR_SURF_ZMAX, LASR_PLATEN_SLIDING, 0.0);
 }
 
-/* One equilibrium under the eigenstrains eps0 from the state in c->q.  With the rigid
- * platen: secant iterations on the platen displacement U (banner), each a Newton solve from
- * the same committed state; U starts from the state's own (q's top node), so that nothing
- * but q carries it from step to step (and through a checkpoint). */
-static int solve_equilibrium(lasr_ctx *ctx, coupled *c, const double *eps0, lasr_newton_outcome *out)
+/* One equilibrium under the eigenstrains eps0 from the state in c->q, which carry the
+ * fraction frac of the coupling step's eigenstrain increment.  With the rigid platen:
+ * secant iterations on the platen displacement U (banner), each a solve from the same
+ * committed state; U starts from the state's own (q's top node) plus frac times the
+ * step's free linear expansion times the height, so that nothing but q and the
+ * eigenstrains carries it from step to step (and through a checkpoint). */
+static int solve_equilibrium(lasr_ctx *ctx, coupled *c, const double *eps0, double frac, lasr_newton_outcome *out)
 {
     if (!c->rigid_platen)
         return lasr_newton_solve(ctx, c->nt, c->bc, eps0, c->q, out);
@@ -245,7 +248,10 @@ static int solve_equilibrium(lasr_ctx *ctx, coupled *c, const double *eps0, lasr
     /* the reaction is as accurate as the equilibria behind it: a pseudo-dynamic one stops at
      * solver.dynamic_rtol of the force scale */
     const double tol = fmax(1e-6, c->dynamic ? 10.0 * c->rtol : 0.0) * fabs(c->platen_F);
-    double U = c->q[6 * c->platen_node + 2], k = c->platen_k0;
+    /* predictor: the platen follows the free expansion of this (sub-)increment, frac of the
+     * step's; a platen held back would crush the specimen in the first attempt */
+    double U = c->q[6 * c->platen_node + 2] + frac * c->free_strain_inc * lasr_mech_specimen_height(m),
+           k = c->platen_k0;
     double U_prev = 0.0, g_prev = 0.0;
     for (int it = 0; it < 30; it++) {
         int rc = lasr_bc_platen(ctx, c->bc, m, LASR_SURF_ZMAX, LASR_PLATEN_SLIDING, U);
@@ -348,12 +354,18 @@ static double update_eigenstrain(coupled *c)
         c->alpha[i] = alpha[k];
         c->water[i] = M[k];
     }
-    double delta_c = c->sc.par.delta_c, dmax = 0.0;
+    double delta_c = c->sc.par.delta_c, dmax = 0.0, w = 0.0, dw = 0.0;
     for (int64_t f = 0; f < m->n_facets; f++) {
         int64_t i = m->facet_node[2 * f], j = m->facet_node[2 * f + 1];
         c->eps0[f] = c->imposed + lasr_asr_facet_eigenstrain(c->dD[i], c->dD[j], delta_c, m->facet_length[f]);
         dmax = fmax(dmax, fabs(c->eps0[f] - c->eps0_last[f]));
+        const double al = m->facet_area[f] * m->facet_length[f];
+        w += al;
+        dw += al * (c->eps0[f] - c->eps0_last[f]);
     }
+    /* Σ Aℓ ε⁰ / Σ Aℓ: the free linear expansion of the increment (Σ_f Aℓ = 3V, ldpm.md §3;
+     * exact for a uniform eigenstrain) */
+    c->free_strain_inc = w > 0.0 ? dw / w : 0.0;
     return dmax;
 }
 
@@ -389,7 +401,11 @@ static int equilibrate(lasr_ctx *ctx, coupled *c, int max_sub, double t, double 
     double w_done = 0.0, h = 1.0, h_min = 1.0;
     /* q_last holds the last committed sub-state while the step is under way */
     memcpy(c->q, c->q_last, (size_t)ndof * sizeof(double));
-    const double h_floor = 1.0 / max_sub;
+    /* no eigenstrain increment (t = 0, a sustained load alone): nothing to cut */
+    double inc = 0.0;
+    for (int64_t f = 0; f < nf; f++)
+        inc = fmax(inc, fabs(c->eps0[f] - c->eps0_last[f]));
+    const double h_floor = inc > 0.0 ? 1.0 / max_sub : 1.0;
     const int may_visc = c->eta > 0.0 && dt > 0.0;
     int level = may_visc && c->visc_sticky ? 1 : 0; /* 0: static; k: viscous at 4^(k−1) η */
     char cause[LASR_MSG_MAX / 2] = "";
@@ -417,7 +433,11 @@ static int equilibrate(lasr_ctx *ctx, coupled *c, int max_sub, double t, double 
         const int can_cut = h * 0.5 >= h_floor * (1.0 - 1e-12);
         lasr_newton_set_stall(c->nt, can_cut && level == 0 ? c->stall_iter : 0);
         lasr_newton_outcome out;
-        rc = solve_equilibrium(ctx, c, c->eps0_try, &out);
+        rc = solve_equilibrium(ctx, c, c->eps0_try, w - w_done, &out);
+        /* A stop request inside a long pseudo-dynamic equilibrium: the outputs end at the
+         * last completed step (the chemistry has moved on: no checkpoint of this step). */
+        if (rc == LASR_INTERRUPTED)
+            return lasr_interrupt_stop(ctx, t - dt);
         /* A singular or indefinite matrix (cracked facets, a lost platen) is a failed
          * attempt like a stalled Newton: cut the increment; other errors end the run. */
         if (rc < 0 && rc != LASR_ERR_NUMERIC)
@@ -459,17 +479,22 @@ static int equilibrate(lasr_ctx *ctx, coupled *c, int max_sub, double t, double 
             if (may_visc)
                 snprintf(visc, sizeof visc, ", also with the viscous stress up to %d x solver.viscous_time_days "
                          "= %g d", 1 << (2 * (VISC_LEVELS - 1)), c->eta);
+            char inc_text[400];
+            if (inc > 0.0)
+                snprintf(inc_text, sizeof inc_text,
+                         "with the eigenstrain increment cut to 1/%d (coupling.max_substeps)%s, %.3g of it applied",
+                         max_sub, visc, w_done);
+            else
+                snprintf(inc_text, sizeof inc_text, "with no eigenstrain increment to cut%s", visc);
             if (cause[0] && ns->last_iterations == 0)
                 return lasr_error(ctx, LASR_ERR_NUMERIC,
-                                  "equilibrium not found at t = %.6g days%s: with the eigenstrain increment cut "
-                                  "to 1/%d (coupling.max_substeps)%s, %.3g of it applied%s; the outputs end at the "
-                                  "last output time", t, load, max_sub, visc, w_done, cause);
+                                  "equilibrium not found at t = %.6g days%s: %s%s; the outputs end at the last "
+                                  "output time", t, load, inc_text, cause);
             return lasr_error(ctx, LASR_ERR_NUMERIC,
-                              "equilibrium not found at t = %.6g days%s: with the eigenstrain increment cut to "
-                              "1/%d (coupling.max_substeps)%s, %.3g of it applied, %s stopped after %d "
+                              "equilibrium not found at t = %.6g days%s: %s, %s stopped after %d "
                               "%s at residual %.3g N against the tolerance %.3g N (%s)%s; the outputs end at the "
                               "last output time",
-                              t, load, max_sub, visc, w_done, c->dynamic ? "the pseudo-dynamics" : "Newton",
+                              t, load, inc_text, c->dynamic ? "the pseudo-dynamics" : "Newton",
                               ns->last_iterations, c->dynamic ? "pseudo steps" : "iterations", ns->last_residual,
                               ns->last_reference * c->rtol,
                               c->dynamic ? "solver.dynamic_max_steps, solver.dynamic_rtol"

@@ -381,7 +381,12 @@ int lasr_run_mech_test(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
         for (int64_t k = 0; k < n_top; k++)
             if ((rc = lasr_bc_fix(ctx, bc, top[k], q0[top[k]] + d_try)))
                 goto stats;
-        start_point(m, q_ok, q_prev, nd, delta, delta_prev, d_try, H, q_start);
+        /* the pseudo-dynamic path ramps the platen from the last state itself, with its
+         * elastic predictor; the static path starts from the extrapolation */
+        if (c.opts.equilibrium == LASR_EQ_STATIC)
+            start_point(m, q_ok, q_prev, nd, delta, delta_prev, d_try, H, q_start);
+        else
+            memcpy(q_start, q_ok, (size_t)nd * sizeof *q_start);
         memcpy(q, q_start, (size_t)nd * sizeof *q);
         int ok;
         lasr_newton *used;

@@ -23,8 +23,12 @@
  * is kept for the next one.
  * Load ramp: the increment of the eigenstrains (ε⁰ from the committed one to eps0_N) and
  * of the prescribed DOFs (from their values in q on entry to those of bc) follows
- * s(x) = (1 − cos πx)/2 over n_ramp = ⌈dyn_ramp_periods · 2π/√λ̂⌉ pseudo steps (the
+ * s(x) = (1 − cos πx)/2 over n_ramp = ⌈dyn_ramp_periods · 2π/√(α λ̂)⌉ pseudo steps (the
  * period of the slowest mode), so that the response is quasi-static within each step.
+ * With P = K0 the free DOFs follow the ramp by the elastic predictor as well: q += Δs K0⁻¹ r_0,
+ * r_0 the unbalanced force of the whole increment on the elastic facets (one solve per
+ * call), which is the exact response of every elastic mode (a uniform eigenstrain is
+ * carried by it without a transient); the dynamics supply what the cracking adds.
  * History (dyn_path): 1, the facet law steps along the pseudo-time path (each evaluation
  * starts from the previous one's trial state: a transient overshoot cracks as it would in
  * a real dynamic test, and softening or snap-through is crossed by the inertia, not by a
@@ -39,8 +43,12 @@
  * The accepted state is the evaluated q_k; its static residual ‖R‖/ref and its kinetic
  * to strain energy ratio ½ v·Pv / ½ Σ A ℓ σ·(ε − ε⁰) are reported (lasr_newton_stats).
  * The facet law is rate independent: τ enters nothing but the inertia.
+ * A stop request (SIGINT/SIGTERM, interrupt.h) ends a call within 64 pseudo steps with
+ * LASR_INTERRUPTED and no message: the caller names the time.
  */
 #include "newton_impl.h"
+
+#include "lasr/interrupt.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -139,6 +147,37 @@ static double strain_energy(const lasr_newton *nt, const double *eps0)
     return 0.5 * e;
 }
 
+/* Elastic predictor of the call's increment (STIFFNESS_RELAXATION): dq = K0⁻¹ r on the free
+ * DOFs, r = −f_int of the elastic facet stresses D0 (B δ − Δε⁰), δ the increment of the
+ * prescribed DOFs (zero elsewhere), Δε⁰ that of the eigenstrains: the exact response of
+ * the elastic modes, which the ramp then applies along with the load (nt->dq, nt->eps and
+ * nt->sig serve as scratch; they are rewritten by the next evaluation). */
+static int elastic_predictor(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const double *eps0_N, double *pred)
+{
+    const int64_t nd = nt->ndof, nf = nt->nf;
+    for (int64_t d = 0; d < nd; d++)
+        nt->dq[d] = lasr_bc_is_fixed(bc, d) ? lasr_bc_value(bc, d) - nt->qfix[d] : 0.0;
+    lasr_mech_strains(nt->me, nt->dq, nt->eps[0], nt->eps[1], nt->eps[2]);
+    double EN, ET;
+    nt->law.ops->elastic_moduli(nt->law.params, &EN, &ET);
+    for (int64_t f = 0; f < nf; f++) {
+        const double de0 = (eps0_N ? eps0_N[f] : 0.0) - nt->eps0_c[f];
+        nt->sig[0][f] = EN * (nt->eps[0][f] - de0);
+        nt->sig[1][f] = ET * nt->eps[1][f];
+        nt->sig[2][f] = ET * nt->eps[2][f];
+    }
+    lasr_mech_internal_force(nt->me, nt->sig[0], nt->sig[1], nt->sig[2], nt->dq);
+    for (int64_t d = 0; d < nd; d++)
+        nt->dq[d] = lasr_bc_is_fixed(bc, d) ? 0.0 : -nt->dq[d];
+    double t0 = lasr_wtime();
+    int st = lasr_linsolve_solve(ctx, nt->ls, nt->dq, pred);
+    nt->st.t_solve += lasr_wtime() - t0;
+    if (st)
+        return st < 0 ? st : lasr_error(ctx, LASR_ERR_NUMERIC, "pseudo-dynamics: linear solve failed");
+    nt->st.solves++;
+    return LASR_OK;
+}
+
 int lasr_newton_relax(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const double *eps0_N, double *q,
                       lasr_newton_outcome *outcome)
 {
@@ -170,15 +209,27 @@ int lasr_newton_relax(lasr_ctx *ctx, lasr_newton *nt, const lasr_bc *bc, const d
     double nr = ceil(o->dyn_ramp_periods * period);
     const int n_ramp = nr < 1 ? 1 : nr > 0.5 * o->dyn_max_steps ? (int)(0.5 * o->dyn_max_steps) : (int)nr;
     const int path = nt->hist_from != NULL;
+    double *pred = lumped ? NULL : nt->q0; /* q0: the line search's, free on this path */
+    if (pred && (st = elastic_predictor(ctx, nt, bc, eps0_N, pred)))
+        return st;
+    double s_prev = 0.0;
     double r = 0, reac = 0, ffac = 0, ref = 0, log_lam = 0;
     int k, conv = 0, n_lam = 0, from_rest = 0;
     for (k = 0; k < o->dyn_max_steps; k++) {
+        /* a stop request is honoured within an equilibrium: one can take minutes */
+        if (k % 64 == 63 && lasr_interrupt_requested()) {
+            st = LASR_INTERRUPTED;
+            break;
+        }
         const double s = ramp((k + 1.0) / n_ramp);
         for (int64_t f = 0; f < nf; f++)
             nt->eps0_k[f] = (1.0 - s) * nt->eps0_c[f] + s * (eps0_N ? eps0_N[f] : 0.0);
         for (int64_t d = 0; d < nd; d++)
             if (lasr_bc_is_fixed(bc, d))
                 q[d] = (1.0 - s) * nt->qfix[d] + s * lasr_bc_value(bc, d);
+            else if (pred)
+                q[d] += (s - s_prev) * pred[d];
+        s_prev = s;
         if (path && k > 0) { /* the last trial state is where this step starts */
             double *t = nt->hist_from;
             nt->hist_from = nt->hist_new;

@@ -1,15 +1,18 @@
 """test_coupled_extreme.py — stiff and extreme coupled cases (verification item 23 and the
-chemistry extremes through the coupled path).  Each case must either finish (exit 0,
-status ok, every series value finite, expansions bounded and non-decreasing in time for
-free expansion) or stop with exit code 3, a message naming the cause, and outputs that
-stay valid (series.csv complete rows, summary.json with status failed).
-Cases: 0.5 % volumetric imposed eigenstrain (e = 1/600) under 30 MPa axial stress, with the
-elastic law and with the cracking law (ldpm: the 60 x 60 x 120 mm prism's compressive strength
-is below 30 MPa (BENCHMARKS.md, LDPM test scenes: 19.5 MPa for a 50 mm cube), so it must end
-with exit 3 at t = 0 and say that the load is not carried; under 5 MPa it carries the load and
-the 0.5 % eigenstrain: expands by it, as the elastic case); 80 °C
-run past completion of the reaction (eigenstrain increments fall to zero); alkali 10x the
-saturation; 100 years; a stepped temperature history 20 <-> 38 °C every 30 days.
+chemistry extremes through the coupled path).  Each case has one required outcome:
+finish (exit 0, status ok, every series value finite, expansions bounded and
+non-decreasing in time for free expansion), or stop with exit code 3, a message naming the
+cause, and outputs that stay valid (series.csv complete rows, summary.json with status
+failed).
+Cases (required outcome): 0.5 % volumetric imposed eigenstrain (e = 1/600) under 30 MPa
+axial stress with the elastic law (finishes, and the measured ASR volumetric strain is the
+imposed 0.5 %); the same with the cracking law (ldpm: the 60 x 60 x 120 mm prism's
+compressive strength is below 30 MPa (BENCHMARKS.md, LDPM test scenes: 27 MPa for a 50 mm
+cube), so it must end with exit 3 at t = 0 and say that the load is not carried); under
+5 MPa with the cracking law (finishes, carries the load and expands by the 0.5 %
+eigenstrain, as the elastic case); 80 °C run past completion of the reaction (eigenstrain
+increments fall to zero), alkali 10x the saturation, 100 years, a stepped temperature
+history 20 <-> 38 °C every 30 days (all finish).
 """
 import math
 import os
@@ -22,25 +25,30 @@ check = Checks()
 fresh_tmp()
 scene = os.path.join(SRC, "tests/regress/data/coupled_small.yaml")
 steps = "[" + ", ".join("[%d, %d]" % (30 * k, 20 if k % 2 == 0 else 38) for k in range(8)) + "]"
-cases = {
-    "eigen_0.5pct_30MPa": ["loading.imposed_eigenstrain=0.0016667", "loading.axial_stress_MPa=30",
-                           "asr.alkali_kg_m3=0"],
-    "eigen_0.5pct_30MPa_ldpm": ["physics.mechanics=ldpm", "loading.imposed_eigenstrain=0.0016667",
-                                "loading.axial_stress_MPa=30", "asr.alkali_kg_m3=0"],
-    "eigen_0.5pct_5MPa_ldpm": ["physics.mechanics=ldpm", "loading.imposed_eigenstrain=0.0016667",
-                               "loading.axial_stress_MPa=5", "asr.alkali_kg_m3=0"],
-    "hot_80C_complete": ["environment.temperature_C=80", "time.end_days=365"],
-    "alkali_10x": ["asr.alkali_kg_m3=60"],
-    "century": ["time.end_days=36500", "time.output_interval_days=3650"],
-    "stepped_T": ["environment.temperature_C=" + steps],
+cases = {  # name: (overrides, required exit code)
+    "eigen_0.5pct_30MPa": (["loading.imposed_eigenstrain=0.0016667", "loading.axial_stress_MPa=30",
+                            "asr.alkali_kg_m3=0"], 0),
+    # (an overload fails after one equilibrium's whole pseudo-step budget: a smaller one
+    # makes it fail sooner, the outcome is the same)
+    "eigen_0.5pct_30MPa_ldpm": (["physics.mechanics=ldpm", "loading.imposed_eigenstrain=0.0016667",
+                                 "loading.axial_stress_MPa=30", "asr.alkali_kg_m3=0",
+                                 "solver.dynamic_max_steps=3000"], 3),
+    "eigen_0.5pct_5MPa_ldpm": (["physics.mechanics=ldpm", "loading.imposed_eigenstrain=0.0016667",
+                                "loading.axial_stress_MPa=5", "asr.alkali_kg_m3=0"], 0),
+    "hot_80C_complete": (["environment.temperature_C=80", "time.end_days=365"], 0),
+    "alkali_10x": (["asr.alkali_kg_m3=60"], 0),
+    "century": (["time.end_days=36500", "time.output_interval_days=3650"], 0),
+    "stepped_T": (["environment.temperature_C=" + steps], 0),
 }
-for name, sets in cases.items():
+for name, (sets, want) in cases.items():
     out = os.path.join(TMP, name)
     args = ["run", scene, "-o", out, "--quiet", "--set", "output.fields=false"]
     for kv in sets:
         args += ["--set", kv]
     rc, err = run(args)
-    check(rc in (0, 3), "%s: exit code 0 or 3 (got %d: %s)" % (name, rc, err.strip()))
+    check(rc == want, "%s: exit code %d (got %d: %s)" % (name, want, rc, err.strip()))
+    if rc not in (0, 3):
+        continue
     sm = summary(out)
     s = series(out)
     finite = all(math.isfinite(v) for col in s.values() for v in col)
@@ -57,13 +65,10 @@ for name, sets in cases.items():
     if not name.startswith("eigen_"):
         ev = ev[1:]
         check(all(y >= x - 1e-9 for x, y in zip(ev, ev[1:])), "%s: free expansion non-decreasing" % name)
-check(abs(series(os.path.join(TMP, "eigen_0.5pct_30MPa"))["eps_vol"][-1] - 0.005) < 1e-4
-      if summary(os.path.join(TMP, "eigen_0.5pct_30MPa"))["status"] == "ok" else True,
-      "0.5 % eigenstrain under 30 MPa: the measured ASR volumetric strain is the imposed 0.5 %")
+    if name.startswith("eigen_"):
+        check(abs(ev[-1] - 0.005) < 1e-4,
+              "%s: the measured ASR volumetric strain is the imposed 0.5 %% (eps_vol %g)" % (name, ev[-1]))
 sm = summary(os.path.join(TMP, "eigen_0.5pct_30MPa_ldpm"))
-check(sm["status"] == "failed" and "t = 0 days under the sustained axial stress of 30 MPa" in sm["message"],
-      "ldpm under 30 MPa: exit 3 at t = 0 naming the load: %s" % sm.get("message"))
-s5 = series(os.path.join(TMP, "eigen_0.5pct_5MPa_ldpm"))
-check(summary(os.path.join(TMP, "eigen_0.5pct_5MPa_ldpm"))["status"] == "ok" and abs(s5["eps_vol"][-1] - 0.005) < 1e-4,
-      "ldpm under 5 MPa: carries the load and expands by the imposed 0.5 %% (eps_vol %g)" % s5["eps_vol"][-1])
+check("t = 0 days under the sustained axial stress of 30 MPa" in sm.get("message", ""),
+      "ldpm under 30 MPa: the message names t = 0 and the load: %s" % sm.get("message"))
 check.finish()

@@ -8,7 +8,7 @@ with the cracking law) follow the softening branch under platen displacement con
    the peak at loads between 0.9 and 0.5 of it (the descending branch, which the static
    Newton path cannot enter: it stalls at 19.7 MPa, BENCHMARKS.md), and summary.json says
    stats.quasi_static true.  The strength lies within 3 % of the refactorizing static retry
-   driver's 27.5-27.8 MPa (the issue's bound: [0.97 x 27.5, 1.03 x 27.8] MPa; measured 27.3).
+   driver's 27.5-27.8 MPa (the issue's bound: [0.97 x 27.5, 1.03 x 27.8] MPa; measured 27.6).
 2. Tension (scenarios/tension_prism_ldpm.yaml, glued platens, softening to half the peak):
    the peak load on the pseudo-dynamic path is within 1 % of the static path's on the same
    scene (the issue's bound; measured 0.08 %), both end "softened".
