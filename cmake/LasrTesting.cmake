@@ -1,14 +1,15 @@
 # Tests are discovered by name, so that every area adds tests without editing CMake:
 #   tests/<label>/test_<name>.c   a C program linked with lasr_lib, run with no arguments
 #   tests/<label>/test_<name>.sh  a bash script;   tests/<label>/test_<name>.py  python3
-# <label> is the folder: unit, verify, regress, fault, extreme, heavy.  Tests in
+# <label> is the folder: unit, verify, regress, e2e (whole commands end to end), fault,
+# extreme, heavy.  Tests in
 # tests/heavy/ are registered only with -DLASR_HEAVY_TESTS=ON (then ctest -L heavy).
 # Every test gets the environment:
 #   LASR_BIN         path of the lasr executable
 #   LASR_SOURCE_DIR  the source tree (scenarios/, tests/data/)
 #   LASR_TEST_TMP    a scratch folder of its own (tests create and empty it themselves)
 # Each test prints "N passed, N failed" and exits non-zero on failure.
-set(LASR_TEST_LABELS unit verify regress fault extreme heavy)
+set(LASR_TEST_LABELS unit verify regress e2e fault extreme heavy)
 # Debian's python3 carries python3-meshio; prefer it over any other interpreter on PATH.
 if(EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3)

@@ -31,3 +31,11 @@ target_include_directories(bench_chem PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJEC
 target_compile_options(bench_chem PRIVATE ${LASR_WARNINGS})
 set_target_properties(bench_chem PROPERTIES LINKER_LANGUAGE CXX
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+
+# Facet law (issue 6): CPU time per facet of the Cusatis 2011 kernel.
+add_executable(bench_law bench_law.c)
+target_link_libraries(bench_law PRIVATE lasr_lib)
+target_include_directories(bench_law PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/models)
+target_compile_options(bench_law PRIVATE ${LASR_WARNINGS})
+set_target_properties(bench_law PROPERTIES LINKER_LANGUAGE CXX
+  RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)

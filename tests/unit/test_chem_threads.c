@@ -70,9 +70,16 @@ int main(int argc, char **argv)
     lasr_chem *probe;
     int rc = lasr_chem_create(ctx, &cfg, env, N, D, &probe);
     if (rc != 0) {
+        /* a build without OpenMP refuses threads with an input error: the capability
+         * this test is about is absent, so it is skipped (exit 77), not passed */
         printf("no threads in this build: %s\n", ctx->message);
         CHECK(rc == LASR_ERR_INPUT && probe == NULL);
-        lasr_error_clear(ctx);
+        free(D), free(y1), free(y2), free(y3);
+        lasr_env_destroy(&env);
+        lasr_ctx_destroy(&ctx);
+        if (lasr_test_finish() != 0)
+            return 1;
+        return 77;
     } else {
         lasr_chem_destroy(&probe);
         for (int mode = 0; mode < 4; mode++) {

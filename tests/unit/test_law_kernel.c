@@ -12,7 +12,6 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #define NH LASR_CUSATIS_NHIST
 
@@ -334,44 +333,11 @@ static void test_params(void)
         CHECK(strcmp(k->key, "material.E0_MPa") != 0 && strcmp(k->key, "material.alpha") != 0);
 }
 
-/* Throughput of the kernel on a large batch (informative: printed, not asserted). */
-static void report_speed(void)
-{
-    lasr_facet_cusatis_params p;
-    lasr_facet_cusatis_params_init(&p, "part2");
-    const int64_t n = 200000;
-    double *a = malloc((size_t)n * (7 + 2 * NH + 9) * sizeof(double));
-    if (!a)
-        return;
-    double *eN = a, *eM = a + n, *eL = a + 2 * n, *ell = a + 3 * n, *sN = a + 4 * n,
-           *sM = a + 5 * n, *sL = a + 6 * n, *ho = a + 7 * n, *hn = ho + NH * n, *K = hn + NH * n;
-    const double et = p.sigma_t / p.E0;
-    for (int64_t f = 0; f < n; f++) {
-        eN[f] = 3 * et * (urand() - 0.3);
-        eM[f] = 2 * et * (urand() - 0.5);
-        eL[f] = 2 * et * (urand() - 0.5);
-        ell[f] = 5 + 10 * urand();
-    }
-    lasr_facet_law_cusatis2011.init_history(&p, n, ho, n);
-    lasr_facet_batch b = {n, eN, eM, eL, NULL, ell, NULL, sN, sM, sL, NULL, n, ho, hn, n};
-    for (int t = 0; t < 2; t++) {
-        b.tangent = t ? K : NULL;
-        clock_t c0 = clock();
-        for (int r = 0; r < 5; r++)
-            CHECK(lasr_facet_law_cusatis2011.eval(&p, &b) == 0);
-        double ns = 1e9 * (double)(clock() - c0) / CLOCKS_PER_SEC / (5.0 * (double)n);
-        printf("kernel: %.1f ns per facet evaluation %s (mixed states, %lld facets)\n", ns,
-               t ? "with tangent" : "without tangent", (long long)n);
-    }
-    free(a);
-}
-
 int main(void)
 {
     test_eigenstrain_and_batch();
     test_elastic_range();
     test_status_history_outputs();
     test_params();
-    report_speed();
     return lasr_test_finish();
 }

@@ -8,12 +8,13 @@
  *    times the conditioning of this small lattice, with margin); the accepted state's
  *    static residual ratio is ≤ dyn_rtol and its kinetic/strain energy ratio ≥ 0; the K0
  *    mass needs fewer pseudo steps than the lumped one (the point of P = K0: every elastic
- *    mode at one pseudo-frequency); the prescribed platen values are met exactly.
+ *    mode at one pseudo-frequency, and its elastic predictor is exact for this linear
+ *    law); the prescribed platen values are met exactly.
  * 2. Free expansion under a uniform eigenstrain e = 1e-4 on every facet, only the rigid modes
  *    removed: the exact stress-free state u = e (x − x_anchor), θ = 0 (ldpm.md §7) within
  *    1e-8 e L, after at least the ramp's pseudo steps.
- * 3. A call that is given up (3 pseudo steps allowed) leaves the committed state alone:
- *    the same call again gives bit-identical DOFs and residual.
+ * 3. A call that is given up (3 pseudo steps of the lumped path allowed) leaves the
+ *    committed state alone: the same call again gives bit-identical DOFs and residual.
  * 4. Restart: a second driver given the first one's committed velocity, momentum,
  *    slowest-mode estimate and eigenstrain (what a checkpoint holds) solves the next
  *    increment bit-identically to the first.
@@ -140,7 +141,8 @@ static void rollback_and_restart(lasr_ctx *ctx, const lasr_mesh *m, const lasr_m
     const double H = m->specimen.size[2];
     lasr_bc *bc = platens(ctx, m, nd, -1e-4 * H);
     double *q1 = calloc((size_t)nd, sizeof *q1), *q2 = calloc((size_t)nd, sizeof *q2);
-    lasr_newton *nt = driver(ctx, me, LASR_EQ_STIFFNESS_RELAXATION, 3, 1e-10);
+    /* the lumped path: the K0 path's elastic predictor would solve this in one step */
+    lasr_newton *nt = driver(ctx, me, LASR_EQ_DYNAMIC_RELAXATION, 3, 1e-10);
     lasr_newton_outcome o1 = LASR_NEWTON_CONVERGED, o2 = LASR_NEWTON_CONVERGED;
     CHECK(lasr_newton_solve(ctx, nt, bc, NULL, q1, &o1) == 0 && o1 == LASR_NEWTON_NOT_CONVERGED);
     const double r1 = lasr_newton_get_stats(nt)->last_residual;

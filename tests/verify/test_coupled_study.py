@@ -90,10 +90,10 @@ if rc == 0:
 # 5. a failed reference stops the study
 bad = os.path.join(TMP, "bad")
 rc, err = run(["study", scene, "-o", bad, "--quiet", "--set", "time.end_days=120",
-               "--set", "solver.equilibrium=stiffness_relaxation", "--set", "solver.dynamic_max_steps=2",
+               "--set", "solver.equilibrium=dynamic_relaxation", "--set", "solver.dynamic_max_steps=2",
                "--set", "coupling.max_substeps=1"])
 check(rc == 3, "failed reference: exit code 3 (got %d): %s" % (rc, err.strip()))
 check(os.path.exists(os.path.join(bad, "summary.json")) and
       json.load(open(os.path.join(bad, "summary.json")))["status"] == "failed", "failed reference: summary status failed")
-check(len(rows(bad)) == 0 if os.path.exists(os.path.join(bad, "study.csv")) else True, "failed reference: no study rows")
+check(not os.path.exists(os.path.join(bad, "study.csv")) or len(rows(bad)) == 0, "failed reference: no study rows")
 check.finish()

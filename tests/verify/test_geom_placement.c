@@ -198,8 +198,7 @@ int main(void)
         CHECK(j == NULL);
         CHECK(strstr(ec->message, "achieved aggregate volume fraction") != NULL);
         CHECK(strstr(ec->message, "target") != NULL);
-        /* generous bound, it takes well under a second: the point is "no hang" */
-        CHECK(dt < 20.0);
+        /* no time assertion: a hang is caught by the test's ctest timeout */
         lasr_ctx_destroy(&ec);
     }
     lasr_ctx_destroy(&ctx);
