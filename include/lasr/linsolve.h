@@ -74,6 +74,12 @@ void lasr_linsolve_set_rcond_min(lasr_linsolve *ls, double rcond_min);
  * finiteness check stays.  Call before analyze: the copy is made by analyze, so
  * switching the check back on after it takes effect at the next analyze. */
 void lasr_linsolve_set_check(lasr_linsolve *ls, double tol);
+/* With the check on: compute the backward error at the first solve after each
+ * factorization and then at every `every`-th (0: the first only).  Default 1 (every
+ * solve).  For a factorization reused thousands of times (the pseudo-dynamic path), the
+ * first solve shows it backward stable and the check's product with A would cost as
+ * much as half a solve each time. */
+void lasr_linsolve_set_check_every(lasr_linsolve *ls, int every);
 /* Estimate of the 1-norm condition number ‖A‖₁‖A⁻¹‖₁ of the factored matrix
  * (Hager–Higham estimator: a few solves; a lower bound, usually within a factor 3).
  * Needs the residual check on (it uses the kept copy of A). */

@@ -8,7 +8,8 @@
  *  - the rcond test: the backend's crude reciprocal condition (min/max pivot
  *    magnitude) below rcond_min → LASR_ERR_NUMERIC, so a singular stiffness (a free
  *    rigid-body mode) never yields a NaN or garbage solution;
- *  - the check after each solve: x finite, and the normwise backward error
+ *  - the check after each solve (or the first and every check_every-th solve of a
+ *    factorization): x finite (always), and the normwise backward error
  *        η = ‖A x − b‖∞ / (‖A‖∞ ‖x‖∞ + ‖b‖∞)
  *    (Rigal & Gaches 1967; Higham, Accuracy and Stability, §7.1) below a bound.
  *    η, not ‖r‖/‖b‖, is the bound because a backward-stable solver guarantees η ≈ ε
@@ -30,6 +31,8 @@ struct lasr_linsolve {
     lasr_linsolve_ordering ordering;
     double rcond_min;
     double check_tol;               /* <= 0: no residual check */
+    int check_every;                /* check every k-th solve of a factorization (the first always) */
+    int64_t solves_since_factor;
     int analyzed, factored;
     int64_t n, nnz;                 /* of the analyzed pattern */
     /* Copy of the factored matrix for the residual check and condest. */
@@ -70,6 +73,7 @@ int lasr_linsolve_create(lasr_ctx *ctx, lasr_linsolve_kind kind, lasr_linsolve *
     ls->ordering = LASR_LINSOLVE_ORDER_DEFAULT;
     ls->rcond_min = 1e-12;
     ls->check_tol = 1e-9;
+    ls->check_every = 1;
     ls->stats.rcond_last = NAN;
     ls->stats.backward_error_last = NAN;
     ls->stats.residual_last = NAN;
@@ -124,6 +128,11 @@ int lasr_linsolve_set_ordering(lasr_ctx *ctx, lasr_linsolve *ls, lasr_linsolve_o
 void lasr_linsolve_set_rcond_min(lasr_linsolve *ls, double rcond_min)
 {
     if (ls) ls->rcond_min = rcond_min;
+}
+
+void lasr_linsolve_set_check_every(lasr_linsolve *ls, int every)
+{
+    if (ls) ls->check_every = every > 0 ? every : 0;
 }
 
 void lasr_linsolve_set_check(lasr_linsolve *ls, double tol)
@@ -296,6 +305,7 @@ int lasr_linsolve_factor(lasr_ctx *ctx, lasr_linsolve *ls, const lasr_csc *A)
         norms(&ls->Acopy, ls->work, &ls->anorm_inf, &ls->anorm_1);
     }
     ls->factored = 1;
+    ls->solves_since_factor = 0;
     return LASR_OK;
 }
 
@@ -354,7 +364,10 @@ int lasr_linsolve_solve(lasr_ctx *ctx, lasr_linsolve *ls, const double *b, doubl
     int64_t n = ls->n;
     double t0 = lasr_wtime();
     /* x may alias b: keep b for the residual. */
-    const int check = ls->Acopy.val != NULL;
+    const int check = ls->Acopy.val != NULL &&
+                      (ls->solves_since_factor == 0 ||
+                       (ls->check_every > 0 && ls->solves_since_factor % ls->check_every == 0));
+    ls->solves_since_factor++;
     if (check) memcpy(ls->work3, b, (size_t)n * sizeof(double));
     int rc = ls->ops->solve(ctx, ls->state, 0, b, x);
     ls->stats.t_solve += lasr_wtime() - t0;

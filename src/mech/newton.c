@@ -131,6 +131,9 @@ int lasr_newton_create(lasr_ctx *ctx, const lasr_mech *me, const lasr_facet_law 
         free(nt);
         return st;
     }
+    /* the pseudo-dynamic paths solve with one kept factorization of K0 thousands of times */
+    if (o->equilibrium != LASR_EQ_STATIC)
+        lasr_linsolve_set_check_every(nt->ls, 1000);
     lasr_mech_pattern(me, &nt->K);
     size_t nf = (size_t)nt->nf, nd = (size_t)nt->ndof;
     nt->K.val = malloc((size_t)lasr_mech_nnz(me) * sizeof(double));

@@ -1,5 +1,6 @@
 /* test_linsolve_api.c — the linear-solver interface: parsing, the AUTO rule, input
- * validation, the life-cycle errors and the residual check (include/lasr/linsolve.h). */
+ * validation, the life-cycle errors and the residual check, every solve or only the first
+ * of a factorization (include/lasr/linsolve.h). */
 #include <math.h>
 #include <string.h>
 
@@ -117,6 +118,24 @@ int main(void)
     double c1 = 0;
     CHECK(lasr_linsolve_condest(ctx, ls, &c1) == LASR_ERR_INPUT);
     lasr_error_clear(ctx);
+    lasr_linsolve_destroy(&ls);
+
+    /* check_every 0: the backward error is computed at the first solve after a
+     * factorization only (the stats keep that value), then again after a refactorization. */
+    CHECK(lasr_linsolve_create(ctx, LASR_LINSOLVE_CHOLMOD, &ls) == LASR_OK);
+    lasr_linsolve_set_check_every(ls, 0);
+    CHECK(lasr_linsolve_analyze(ctx, ls, &spd) == LASR_OK);
+    CHECK(lasr_linsolve_factor(ctx, ls, &spd) == LASR_OK);
+    double b2[3] = {5, 6, 5}, b3[3] = {0, 1, 0}; /* b3: a backward error unlike b2's (exact: 0) */
+    CHECK(lasr_linsolve_solve(ctx, ls, b2, b2) == LASR_OK);
+    const double eta1 = lasr_linsolve_get_stats(ls)->backward_error_last;
+    CHECK(isfinite(eta1) && eta1 <= 1e-9);
+    CHECK(lasr_linsolve_solve(ctx, ls, b3, b3) == LASR_OK);
+    CHECK(memcmp(&eta1, &lasr_linsolve_get_stats(ls)->backward_error_last, sizeof eta1) == 0);
+    CHECK(lasr_linsolve_factor(ctx, ls, &spd) == LASR_OK);
+    double b4[3] = {0, 1, 0};
+    CHECK(lasr_linsolve_solve(ctx, ls, b4, b4) == LASR_OK);
+    CHECK(memcmp(&eta1, &lasr_linsolve_get_stats(ls)->backward_error_last, sizeof eta1) != 0);
     lasr_linsolve_destroy(&ls);
 
     lasr_ctx_destroy(&ctx);
