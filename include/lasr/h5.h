@@ -10,10 +10,20 @@
 
 typedef struct lasr_h5 lasr_h5;
 
+/* Filters of the datasets written from now on, by element class.  Arrays of more than
+ * 4096 elements with a filter are chunked by chunk_rows rows; others are contiguous. */
+typedef struct lasr_h5_filters {
+    int int_shuffle, int_deflate;     /* integer datasets: byte shuffle on/off, deflate 0-9 */
+    int float_shuffle, float_deflate; /* floating-point datasets */
+    int chunk_rows;
+} lasr_h5_filters;
+lasr_h5_filters lasr_h5_default_filters(void);
+
 int lasr_h5_create(lasr_ctx *ctx, const char *path, lasr_h5 **out);
 /* Flush, close and rename into place. */
 int lasr_h5_close(lasr_ctx *ctx, lasr_h5 **h5);
-/* Deflate level for datasets written from now on (0 = none; default 1). */
+void lasr_h5_set_filters(lasr_h5 *h5, const lasr_h5_filters *f);
+/* Deflate level of every class for datasets written from now on (0 = none). */
 void lasr_h5_set_compression(lasr_h5 *h5, int level);
 /* Close and delete the temporary file (error path). NULL-safe. */
 void lasr_h5_abort(lasr_h5 **h5);
@@ -22,6 +32,8 @@ int lasr_h5_write_f64(lasr_ctx *ctx, lasr_h5 *h5, const char *dset, int rank,
                       const int64_t *dims, const double *data, const char *units);
 int lasr_h5_write_i64(lasr_ctx *ctx, lasr_h5 *h5, const char *dset, int rank,
                       const int64_t *dims, const int64_t *data, const char *units);
+int lasr_h5_write_i32(lasr_ctx *ctx, lasr_h5 *h5, const char *dset, int rank,
+                      const int64_t *dims, const int32_t *data, const char *units);
 int lasr_h5_write_u8(lasr_ctx *ctx, lasr_h5 *h5, const char *dset, int64_t n,
                      const uint8_t *data, const char *units);
 /* String attribute on a group or dataset (created if missing for groups). */
@@ -30,11 +42,12 @@ int lasr_h5_attr_str(lasr_ctx *ctx, lasr_h5 *h5, const char *obj, const char *na
 int lasr_h5_attr_f64(lasr_ctx *ctx, lasr_h5 *h5, const char *obj, const char *name, double value);
 
 /* The mesh under /mesh (layout documented in io/h5_mesh.c and README.md):
- *   /mesh/particles/{x, diameter, boundary, surface, cell_volume}
+ *   /mesh/particles/{x, diameter, boundary, surface, cell_volume, vertices}
  *   /mesh/tets/nodes
- *   /mesh/facets/{nodes, tet, vertices, area, area_vector, centroid, n, m, l, length,
- *                 volume_i, volume_j, triangles}
- * `with_facet_detail` = 0 writes only what ParaView needs (vertices, triangles, area). */
+ *   /mesh/facets/{nodes, vertices, triangles, area}: the facet triangles T, F, E as
+ *     rows of `triangles` indexing the shared points in `vertices`;
+ *   with `with_facet_detail` also /mesh/facets/{tet, area_vector, centroid, n, m, l,
+ *     length, volumes} (each recomputable from the rest but m, l; README.md says how). */
 int lasr_h5_write_mesh(lasr_ctx *ctx, lasr_h5 *h5, const lasr_mesh *m, int with_facet_detail);
 
 #endif

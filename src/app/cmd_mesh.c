@@ -1,6 +1,7 @@
 /* cmd_mesh.c — `lasr mesh`: the mesostructure only.  Writes DIR/mesh.h5 (particles,
- * tets, facets with every geometric quantity, cells, resolved scenario), DIR/mesh.xdmf
- * (ParaView: particles with diameter, facets with area) and DIR/summary.json.
+ * tets, facets, cells, resolved scenario; the facet detail with output.mesh_detail: full),
+ * DIR/mesh.xdmf (ParaView: particles with diameter, facets with area), its one-grid
+ * siblings mesh_particles.xdmf and mesh_facets.xdmf (meshio) and DIR/summary.json.
  * The mesh is generated before the folder is created, so bad input writes nothing. */
 #include "cli.h"
 #include "lasr/geom.h"
@@ -12,6 +13,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 static double aggregate_volume(const lasr_mesh *m)
 {
@@ -30,7 +32,7 @@ static double cells_volume(const lasr_mesh *m)
     return v;
 }
 
-/* Write mesh.h5 + mesh.xdmf. */
+/* Write mesh.h5 + mesh.xdmf (and its one-grid siblings). */
 static int write_mesh_files(lasr_ctx *ctx, const lasr_scenario *s, const lasr_mesh *m, const char *dir)
 {
     char path[4200];
@@ -39,7 +41,8 @@ static int write_mesh_files(lasr_ctx *ctx, const lasr_scenario *s, const lasr_me
     int rc = lasr_h5_create(ctx, path, &h5);
     if (rc != LASR_OK)
         return rc;
-    rc = lasr_h5_write_mesh(ctx, h5, m, 1);
+    int full = strcmp(lasr_scn_str(s, "output.mesh_detail"), "full") == 0;
+    rc = lasr_h5_write_mesh(ctx, h5, m, full);
     if (rc == LASR_OK)
         rc = lasr_scene_write_provenance(ctx, h5, s);
     if (rc != LASR_OK) {
@@ -54,7 +57,7 @@ static int write_mesh_files(lasr_ctx *ctx, const lasr_scenario *s, const lasr_me
         {"boundary", 0, 1, "/mesh/particles/boundary"},
         {"cell_volume", 0, 1, "/mesh/particles/cell_volume"},
         {"area", 1, 1, "/mesh/facets/area"},
-        {"length", 1, 1, "/mesh/facets/length"},
+        {"length", 1, 1, "/mesh/facets/length"}, /* these two with the full detail only */
         {"normal", 1, 3, "/mesh/facets/n"},
     };
     snprintf(path, sizeof path, "%s/mesh.xdmf", dir);

@@ -1,4 +1,5 @@
-/* couple_output.c — result.h5 and its XDMF time series for coupled runs.
+/* couple_output.c — result.h5 and its XDMF time series for coupled runs: result.xdmf
+ * and result_particles.xdmf (particles), result_facets.xdmf (facets).
  *
  * result.h5: /mesh (lasr_h5_write_mesh without the facet detail), /steps/NNNNNN/
  * {displacement, rotation, reaction_degree, water} per particle and {eigenstrain,
@@ -318,8 +319,14 @@ static int write_xdmf(lasr_ctx *ctx, const lasr_couple_output *o, int with_crack
         {"crack_opening", 1, 1, "/steps/%06d/crack_opening"},
     };
     char path[4200];
-    snprintf(path, sizeof path, "%s/result.xdmf", o->dir);
-    int rc = lasr_xdmf_write_series(ctx, path, "result.h5", o->m, 0, 2, pstat, o->n_steps, o->t, 4, pfields);
+    int rc = LASR_OK;
+    /* result_particles.xdmf repeats result.xdmf under the name every run kind writes
+     * (STEM_particles / STEM_facets, xdmf.h). */
+    static const char *const particle_files[2] = {"result.xdmf", "result_particles.xdmf"};
+    for (int k = 0; rc == LASR_OK && k < 2; k++) {
+        snprintf(path, sizeof path, "%s/%s", o->dir, particle_files[k]);
+        rc = lasr_xdmf_write_series(ctx, path, "result.h5", o->m, 0, 2, pstat, o->n_steps, o->t, 4, pfields);
+    }
     if (rc == LASR_OK) {
         snprintf(path, sizeof path, "%s/result_facets.xdmf", o->dir);
         rc = lasr_xdmf_write_series(ctx, path, "result.h5", o->m, 1, 1, fstat, o->n_steps, o->t,

@@ -1,5 +1,6 @@
 /* h5.c — HDF5 file helpers (h5.h): datasets with a "units" attribute, intermediate
- * groups created on demand, write-to-temporary-then-rename.  HDF5's own error stack
+ * groups created on demand, chunking and filters chosen per element class (integers,
+ * floating point), write-to-temporary-then-rename.  HDF5's own error stack
  * printing is off (context.c, and again at every create here, since a library user may
  * not have made a lasr_ctx the usual way); failures come back as LASR_ERR_IO naming the
  * file and dataset, with the system's reason when HDF5 left one in errno.  A file that
@@ -28,7 +29,7 @@ static const char *write_reason(int err, const char *fallback)
 
 struct lasr_h5 {
     hid_t file;
-    int deflate;
+    lasr_h5_filters filters;
     char path[4096];
     char tmp[4200];
 };
@@ -40,7 +41,7 @@ int lasr_h5_create(lasr_ctx *ctx, const char *path, lasr_h5 **out)
         return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
     snprintf(h->path, sizeof h->path, "%s", path);
     snprintf(h->tmp, sizeof h->tmp, "%s.tmp", path);
-    h->deflate = 1;
+    h->filters = lasr_h5_default_filters();
     H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
     errno = 0;
     h->file = H5Fcreate(h->tmp, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
@@ -81,7 +82,33 @@ int lasr_h5_close(lasr_ctx *ctx, lasr_h5 **hp)
     return rc;
 }
 
-void lasr_h5_set_compression(lasr_h5 *h5, int level) { h5->deflate = level < 0 ? 0 : level > 9 ? 9 : level; }
+/* The defaults were chosen by measurement (tests/bench/bench_h5_mesh.c, BENCHMARKS.md):
+ * index arrays (small integers in 8 or 4 bytes) shrink several-fold under shuffle +
+ * deflate at little cost; the mesh's coordinates and areas, and per-step fields, are
+ * floating-point noise that deflate shrinks by a few per cent at the price of most of
+ * the output time, so they are stored as they are. */
+lasr_h5_filters lasr_h5_default_filters(void)
+{
+    lasr_h5_filters f = {.int_shuffle = 1, .int_deflate = 1, .float_shuffle = 0, .float_deflate = 0,
+                         .chunk_rows = 1 << 16};
+    return f;
+}
+
+static int clamp_level(int level) { return level < 0 ? 0 : level > 9 ? 9 : level; }
+
+void lasr_h5_set_filters(lasr_h5 *h5, const lasr_h5_filters *f)
+{
+    h5->filters = *f;
+    h5->filters.int_deflate = clamp_level(f->int_deflate);
+    h5->filters.float_deflate = clamp_level(f->float_deflate);
+    if (h5->filters.chunk_rows < 1)
+        h5->filters.chunk_rows = 1 << 16;
+}
+
+void lasr_h5_set_compression(lasr_h5 *h5, int level)
+{
+    h5->filters.int_deflate = h5->filters.float_deflate = clamp_level(level);
+}
 
 void lasr_h5_abort(lasr_h5 **hp)
 {
@@ -132,6 +159,23 @@ static int set_str_attr(hid_t obj, const char *name, const char *value)
     return bad ? -1 : 0;
 }
 
+/* Chunked + filtered for large arrays when the element class asks for a filter; tiny
+ * arrays and unfiltered ones stay contiguous (one write, no chunk index). */
+static void set_filters(hid_t plist, const lasr_h5_filters *f, int integer, int rank, const hsize_t *hd)
+{
+    int shuffle = integer ? f->int_shuffle : f->float_shuffle;
+    int deflate = integer ? f->int_deflate : f->float_deflate;
+    if ((!shuffle && deflate <= 0) || hd[0] * hd[1] <= 4096)
+        return;
+    hsize_t rows = (hsize_t)f->chunk_rows;
+    hsize_t chunk[2] = {hd[0] < rows ? hd[0] : rows, hd[1]};
+    H5Pset_chunk(plist, rank, chunk);
+    if (shuffle)
+        H5Pset_shuffle(plist);
+    if (deflate > 0)
+        H5Pset_deflate(plist, (unsigned)deflate);
+}
+
 static int write_dataset(lasr_ctx *ctx, lasr_h5 *h, const char *dset, int rank, const int64_t *dims,
                          hid_t mem_type, hid_t file_type, const void *data, const char *units)
 {
@@ -141,12 +185,7 @@ static int write_dataset(lasr_ctx *ctx, lasr_h5 *h, const char *dset, int rank, 
         return lasr_error(ctx, LASR_ERR_IO, "%s: cannot create groups for %s", h->path, dset);
     hid_t space = H5Screate_simple(rank, hd, NULL);
     hid_t plist = H5Pcreate(H5P_DATASET_CREATE);
-    /* Chunked + deflate for large arrays keeps mesh files small; tiny ones stay contiguous. */
-    if (h->deflate > 0 && hd[0] * hd[1] > 4096) {
-        hsize_t chunk[2] = {hd[0] < 65536 ? hd[0] : 65536, hd[1]};
-        H5Pset_chunk(plist, rank, chunk);
-        H5Pset_deflate(plist, (unsigned)h->deflate);
-    }
+    set_filters(plist, &h->filters, H5Tget_class(file_type) == H5T_INTEGER, rank, hd);
     hid_t d = H5Dcreate2(h->file, dset, file_type, space, H5P_DEFAULT, plist, H5P_DEFAULT);
     int bad = d < 0;
     if (!bad && hd[0] * hd[1] > 0)
@@ -173,6 +212,12 @@ int lasr_h5_write_i64(lasr_ctx *ctx, lasr_h5 *h, const char *dset, int rank, con
                       const int64_t *data, const char *units)
 {
     return write_dataset(ctx, h, dset, rank, dims, H5T_NATIVE_INT64, H5T_STD_I64LE, data, units);
+}
+
+int lasr_h5_write_i32(lasr_ctx *ctx, lasr_h5 *h, const char *dset, int rank, const int64_t *dims,
+                      const int32_t *data, const char *units)
+{
+    return write_dataset(ctx, h, dset, rank, dims, H5T_NATIVE_INT32, H5T_STD_I32LE, data, units);
 }
 
 int lasr_h5_write_u8(lasr_ctx *ctx, lasr_h5 *h, const char *dset, int64_t n, const uint8_t *data,

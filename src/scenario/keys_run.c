@@ -15,6 +15,10 @@ const lasr_key_def lasr_keys_run[] = {
      "write per-step fields to result.h5/result.xdmf (false: series and summary only)"},
     {"output.field_every", LASR_T_INT, "4", 1, 1e9, 0, "", NULL,
      "write fields to result.h5 at every N-th output time (t = 0 and the end are always written)"},
+    {"output.mesh_detail", LASR_T_ENUM, "lean", 0, 0, 0, "", "full|lean",
+     "what /mesh in mesh.h5 holds (lasr mesh): lean = particles, tets, facet nodes, area and the "
+     "facet triangles over shared vertices; full adds the facet tet, area_vector, centroid, frame "
+     "n/m/l, length and volumes"},
     {"output.plot", LASR_T_BOOL, "true", 0, 0, 0, "", NULL,
      "draw series.png with gnuplot when gnuplot is installed (series.gp is always written)"},
     {"output.crack_opening_mm", LASR_T_DOUBLE, "0.001", 0, 10, LASR_KEY_MIN_EXCLUSIVE, "mm", NULL,

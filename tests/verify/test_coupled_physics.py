@@ -94,7 +94,9 @@ for name, fields in (("result.xdmf", ("displacement", "rotation", "reaction_degr
         check(set(fields) <= got, "%s fields %s" % (name, sorted(got)))
         check(abs(t - s["t_days"][-1]) < 1e-9, "%s last time %g" % (name, t))
 sm = summary(out)
-check(len(points) == sm["n_facets"] * 3, "facet grid points = 3 n_facets")
+with h5py.File(os.path.join(out, "result.h5"), "r") as f:
+    n_shared = len(f["mesh/facets/vertices"])
+check(len(points) == n_shared < 3 * sm["n_facets"], "facet grid points = the shared facet vertices")
 
 # 5. what a scene does not need is left out
 chem_out = os.path.join(TMP, "chem")

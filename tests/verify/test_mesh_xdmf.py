@@ -4,7 +4,8 @@ mesh.xdmf is one Domain with a Spatial collection of two Uniform grids ("particl
 "facets"), the layout ParaView reads as a multiblock.  meshio (Debian python3-meshio)
 reads a single Uniform grid per file, so each grid is cut out of mesh.xdmf verbatim
 into its own file and read with meshio: this checks every DataItem's dimensions and
-HDF5 path against the data.  Counts are compared with summary.json; every dataset of
+HDF5 path against the data (test_xdmf_readers.py reads the one-grid files lasr writes).
+The mesh is written with output.mesh_detail=full, whose length and normal are checked.  Counts are compared with summary.json; every dataset of
 mesh.h5 must carry a "units" attribute (h5dump).  Identities checked on the data:
 sum of cell volumes = specimen volume, sum A*l = 3 V (round-off, rtol 1e-9).
 """
@@ -32,7 +33,8 @@ def check(ok, what):
 
 
 out = os.path.join(tmp, "mesh")
-r = subprocess.run([lasr, "mesh", os.path.join(src, "scenarios/mesh_cube100.yaml"), "-o", out, "--quiet"], capture_output=True, text=True)
+r = subprocess.run([lasr, "mesh", os.path.join(src, "scenarios/mesh_cube100.yaml"), "-o", out, "--quiet",
+                    "--set", "output.mesh_detail=full"], capture_output=True, text=True)
 check(r.returncode == 0, "lasr mesh exit code 0: " + r.stderr)
 summary = json.load(open(os.path.join(out, "summary.json")))
 tree = ET.parse(os.path.join(out, "mesh.xdmf"))
@@ -57,7 +59,8 @@ check(sum(len(c.data) for c in p.cells) == summary["n_particles"], "one vertex c
 check({"diameter", "boundary", "cell_volume"} <= set(p.point_data), "particle fields: %s" % list(p.point_data))
 check(int(np.sum(p.point_data["boundary"])) == summary["n_particles"] - summary["n_aggregates"],
       "boundary flags count the boundary nodes")
-check(len(f.points) == 3 * summary["n_facets"], "three vertices per facet")
+check(0 < len(f.points) < 3 * summary["n_facets"], "facet triangles share their vertices")
+check(f.cells[0].data.max() == len(f.points) - 1, "triangles index the shared vertices")
 check(f.cells[0].type == "triangle" and len(f.cells[0].data) == summary["n_facets"], "facet triangles")
 check({"area", "length", "normal"} <= set(f.cell_data), "facet fields: %s" % list(f.cell_data))
 V = summary["volume_specimen_mm3"]
