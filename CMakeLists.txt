@@ -39,6 +39,7 @@ file(GLOB_RECURSE LASR_LIB_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/src/chem/*.c
      ${CMAKE_CURRENT_SOURCE_DIR}/src/couple/*.c
      ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.c
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/fit/*.c
      ${CMAKE_CURRENT_SOURCE_DIR}/src/sweep/*.c
      ${CMAKE_CURRENT_SOURCE_DIR}/models/*.c)
 add_library(lasr_lib STATIC ${LASR_LIB_SOURCES})
@@ -56,11 +57,17 @@ if(LASR_HAVE_MPI)
   target_compile_definitions(lasr_lib PUBLIC LASR_HAVE_MPI=1)
 endif()
 
+# The subcommands and the command-line tables in a library of their own, so that the
+# tests of the parser link the same code as the executable (main.c only dispatches).
 file(GLOB LASR_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/app/*.c)
-add_executable(lasr ${LASR_APP_SOURCES})
-target_link_libraries(lasr PRIVATE lasr_lib)
+list(REMOVE_ITEM LASR_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/app/main.c)
+add_library(lasr_app STATIC ${LASR_APP_SOURCES})
+target_link_libraries(lasr_app PUBLIC lasr_lib)
+target_compile_options(lasr_app PRIVATE ${LASR_WARNINGS})
+target_include_directories(lasr_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+add_executable(lasr src/app/main.c)
+target_link_libraries(lasr PRIVATE lasr_app)
 target_compile_options(lasr PRIVATE ${LASR_WARNINGS})
-target_include_directories(lasr PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # Link with the C++ driver: the CGAL shim needs libstdc++.
 set_target_properties(lasr PROPERTIES LINKER_LANGUAGE CXX)
 
@@ -68,3 +75,5 @@ enable_testing()
 include(LasrTesting)
 
 add_subdirectory(tests/bench)
+# The linear-solver benchmark builds its matrices with the test code of tests/common.
+target_link_libraries(bench_linsolve PRIVATE lasr_testcommon)

@@ -1,5 +1,6 @@
 # Tests are discovered by name, so that every area adds tests without editing CMake:
-#   tests/<label>/test_<name>.c   a C program linked with lasr_lib, run with no arguments
+#   tests/<label>/test_<name>.c   a C program linked with lasr_lib (and tests/common), run
+#                                 with no arguments
 #   tests/<label>/test_<name>.sh  a bash script;   tests/<label>/test_<name>.py  python3
 # <label> is the folder: unit, verify, regress, e2e (whole commands end to end), fault,
 # extreme, heavy.  Tests in
@@ -16,6 +17,13 @@ if(EXISTS /usr/bin/python3)
 else()
   find_package(Python3 COMPONENTS Interpreter REQUIRED)
 endif()
+
+# Test code shared beyond testlib.c, outside the simulator's library: the synthetic
+# matrices of the linear-solver tests and benchmark (tests/common/testmat.c).
+add_library(lasr_testcommon STATIC ${CMAKE_CURRENT_SOURCE_DIR}/tests/common/testmat.c)
+target_include_directories(lasr_testcommon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tests/common)
+target_link_libraries(lasr_testcommon PUBLIC lasr_lib)
+target_compile_options(lasr_testcommon PRIVATE ${LASR_WARNINGS})
 
 option(LASR_HEAVY_TESTS "Register the long [heavy] validation tests" OFF)
 foreach(label ${LASR_TEST_LABELS})
@@ -35,7 +43,8 @@ foreach(label ${LASR_TEST_LABELS})
       target_include_directories(${label}_${_name} PRIVATE
         ${CMAKE_CURRENT_SOURCE_DIR}/tests/common ${CMAKE_CURRENT_SOURCE_DIR}/src
         ${CMAKE_CURRENT_SOURCE_DIR}/models)
-      target_link_libraries(${label}_${_name} PRIVATE lasr_lib)
+      # lasr_app: the subcommands and command-line tables, for the tests of the parser
+      target_link_libraries(${label}_${_name} PRIVATE lasr_testcommon lasr_app lasr_lib)
       target_compile_options(${label}_${_name} PRIVATE ${LASR_WARNINGS})
       set_target_properties(${label}_${_name} PROPERTIES LINKER_LANGUAGE CXX
         RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tests)

@@ -169,8 +169,6 @@ static int restart(lasr_ctx *ctx, const lasr_cli *cli, char *dir, size_t dir_siz
 static int run_core(lasr_ctx *ctx, const lasr_cli *cli, int study, char *dir, size_t dir_size)
 {
     double t0 = lasr_wtime();
-    if (cli->restart && study)
-        return lasr_error(ctx, LASR_ERR_INPUT, "--restart: not an option of lasr study");
     if (cli->restart)
         return restart(ctx, cli, dir, dir_size, t0);
     lasr_scenario *s = NULL;

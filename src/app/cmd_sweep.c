@@ -303,8 +303,6 @@ static int prepare(lasr_ctx *ctx, const lasr_cli *cli, lasr_sweep **sw, char *di
     int rc = lasr_sweep_load(ctx, cli->input, cli->n_set, cli->set, sw);
     if (rc != LASR_OK)
         return rc;
-    if (cli->restart)
-        return lasr_error(ctx, LASR_ERR_INPUT, "--restart: not an option of lasr sweep (a re-run resumes)");
     /* The base with the sweep's `set` and --set must load: a mistake there would fail
      * every variant, so it is reported before anything is written. */
     const lasr_sweep_variant *v0 = &(*sw)->v[0];

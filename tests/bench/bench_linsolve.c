@@ -9,7 +9,7 @@
  *   SEED     default 1
  * One backend per process, so that the peak RSS (getrusage ru_maxrss) belongs to one
  * backend; tests/bench/bench_linsolve.sh runs the table.  The matrix is SPD: the free
- * LDPM-like stiffness (src/linsolve/testmat.c) + 1e-4·mean(diag)·I, so its
+ * LDPM-like stiffness (tests/common/testmat.c) + 1e-4·mean(diag)·I, so its
  * factorization work is the one of a constrained specimen.  Timed: symbolic analysis,
  * first factorization, refactorization with new values (α 0.25 → 0.3) on the same
  * pattern, one solve (the layer's residual check included, as in production); wall
@@ -22,7 +22,7 @@
 #include <time.h>
 
 #include "lasr/linsolve.h"
-#include "linsolve/testmat.h"
+#include "testmat.h"
 
 /* 1-minute load average at the end: the other jobs sharing the 2 cores. */
 static double load1(void)

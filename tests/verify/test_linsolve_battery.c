@@ -4,7 +4,7 @@
  *  (a) 1-D Laplacian (−1, 2, −1), Dirichlet ends, b = 1: exact solution
  *      x_i = i(N − i)/2 (1-based i, N = n + 1), exactly representable; closed-form
  *      1-norm condition 4·max_i x_i for the condition estimate;
- *  (b) LDPM-like SPD 6-DOF-per-node stiffness (src/linsolve/testmat.c), random x_true;
+ *  (b) LDPM-like SPD 6-DOF-per-node stiffness (tests/common/testmat.c), random x_true;
  *  (c) refactor with new values on the same pattern gives the new solution;
  *  (d) singular matrices — a free LDPM-like body (six rigid-body modes, no constraint)
  *      and the Neumann Laplacian (exact zero pivot) — return LASR_ERR_NUMERIC with a
@@ -18,7 +18,7 @@
 #include <string.h>
 
 #include "lasr/linsolve.h"
-#include "linsolve/testmat.h"
+#include "testmat.h"
 #include "testlib.h"
 
 static const double EPS = DBL_EPSILON;

@@ -1,7 +1,7 @@
 /* testmat.h — synthetic matrices for the linear-solver tests and benchmark.
  *
- * Not used by the simulator itself.  lasr_testmat_ldpm builds an LDPM-like
- * stiffness: random points in a cube, an edge between every pair closer than the
+ * Test code (tests/common), not part of the simulator's library.  lasr_testmat_ldpm
+ * builds an LDPM-like stiffness: random points in a cube, an edge between every pair closer than the
  * radius that gives a target mean degree (≈ 15, the mean vertex degree of a 3-D
  * Delaunay tetrahedralization of random points) or the Delaunay edges themselves,
  * one facet per edge at the edge midpoint with the elastic facet stiffness of ldpm.md §4,
@@ -10,8 +10,8 @@
  * eigenvalues (rigid-body modes); `shift` adds shift·mean(diag) to the diagonal
  * (shift > 0: SPD, shift < 0: indefinite, 0: singular).
  */
-#ifndef LASR_LINSOLVE_TESTMAT_H
-#define LASR_LINSOLVE_TESTMAT_H
+#ifndef LASR_TESTMAT_H
+#define LASR_TESTMAT_H
 
 #include <stdint.h>
 #include "lasr/context.h"

@@ -17,7 +17,7 @@
 #include <gsl/gsl_rng.h>
 
 #include "lasr/geom.h"
-#include "linsolve/testmat.h"
+#include "testmat.h"
 
 lasr_testmat_ldpm_cfg lasr_testmat_ldpm_default(int64_t nodes, uint64_t seed)
 {
