@@ -1,7 +1,7 @@
 /* sweep_collect.c — the results of a sweep, read back from its variant folders, so that
  * a serial run, `-j N`, MPI ranks and a resumed sweep all produce the same sweep.csv:
  * it depends only on the folders' summary.json / series.csv / sweep_status.json, in
- * variant order.
+ * variant order (read with io/json_read.c and io/csv_read.c).
  *
  * sweep.csv columns: index, id, the swept keys (their YAML text), status (ok, failed,
  * not_run), exit_code, final_t_days, final_reaction_degree, final_eps_axial,
@@ -13,11 +13,14 @@
  *
  * Arrhenius check: when environment.temperature_C (or _K) is swept, the variants are
  * grouped by the values of the other swept keys; within a group ln τ = ln τ0 + U/(R T)
- * is fitted by least squares against 1/T for τ_c and τ_l, giving the apparent
- * activation energies U = R × slope (arrhenius.csv, and their mean/min/max in
+ * is fitted by least squares against 1/T for τ_c and τ_l (fit/arrhenius.c), giving the
+ * apparent activation energies U = R × slope (arrhenius.csv, and their mean/min/max in
  * summary.json).
  */
 #include "couple/run_chem.h"
+#include "lasr/arrhenius.h"
+#include "lasr/csv.h"
+#include "lasr/json_read.h"
 #include "lasr/larive.h"
 #include "lasr/plot.h"
 #include "lasr/scenario.h"
@@ -31,194 +34,18 @@
 #include <string.h>
 #include <unistd.h>
 
-#define GAS_R 8.314462618 /* J/(mol K), CODATA 2018 */
-
-/* ---- a small JSON reader for the files lasr writes ------------------------------ */
-
-typedef struct jleaf {
-    char key[128];
-    char val[2048]; /* strings unescaped, numbers as written */
-    int is_str;
-} jleaf;
-
-typedef struct jdoc {
-    int n, cap;
-    jleaf *l;
-} jdoc;
-
-static const char *skip_ws(const char *p)
-{
-    while (*p == ' ' || *p == '\n' || *p == '\t' || *p == '\r')
-        p++;
-    return p;
-}
-
-static const char *jstring(const char *p, char *out, size_t size)
-{
-    size_t n = 0;
-    if (*p != '"')
-        return NULL;
-    for (p++; *p && *p != '"'; p++) {
-        char c = *p;
-        if (c == '\\') {
-            p++;
-            switch (*p) {
-            case 'n': c = '\n'; break;
-            case 't': c = '\t'; break;
-            case 'r': c = '\r'; break;
-            case 'b': c = '\b'; break;
-            case 'f': c = '\f'; break;
-            case 'u': /* lasr writes \u00XX for control characters only */
-                if (!p[1] || !p[2] || !p[3] || !p[4])
-                    return NULL;
-                c = (char)strtol((char[]){p[3], p[4], 0}, NULL, 16);
-                p += 4;
-                break;
-            case '\0': return NULL;
-            default: c = *p;
-            }
-        }
-        if (n + 1 < size)
-            out[n++] = c;
-    }
-    if (*p != '"')
-        return NULL;
-    out[n] = '\0';
-    return p + 1;
-}
-
-static int jpush(jdoc *d, const char *key, const char *val, size_t vlen, int is_str)
-{
-    if (d->n == d->cap) {
-        int cap = d->cap ? 2 * d->cap : 32;
-        jleaf *n = realloc(d->l, (size_t)cap * sizeof *n);
-        if (!n)
-            return -1;
-        d->l = n;
-        d->cap = cap;
-    }
-    jleaf *l = &d->l[d->n++];
-    snprintf(l->key, sizeof l->key, "%s", key);
-    if (vlen >= sizeof l->val)
-        vlen = sizeof l->val - 1;
-    memcpy(l->val, val, vlen);
-    l->val[vlen] = '\0';
-    l->is_str = is_str;
-    return 0;
-}
-
-static const char *jvalue(jdoc *d, const char *p, const char *key, int depth)
-{
-    p = skip_ws(p);
-    if (depth > 16)
-        return NULL;
-    if (*p == '{') {
-        p = skip_ws(p + 1);
-        if (*p == '}')
-            return p + 1;
-        for (;;) {
-            char name[128], full[128];
-            p = jstring(skip_ws(p), name, sizeof name);
-            if (!p)
-                return NULL;
-            p = skip_ws(p);
-            if (*p != ':')
-                return NULL;
-            if (snprintf(full, sizeof full, "%s%s%s", key, *key ? "." : "", name) >= (int)sizeof full)
-                return NULL;
-            p = jvalue(d, p + 1, full, depth + 1);
-            if (!p)
-                return NULL;
-            p = skip_ws(p);
-            if (*p == ',') {
-                p++;
-                continue;
-            }
-            return *p == '}' ? p + 1 : NULL;
-        }
-    }
-    if (*p == '[') { /* arrays are skipped: lasr's summaries hold none that the sweep reads */
-        int lvl = 0;
-        for (; *p; p++) {
-            if (*p == '"') {
-                char tmp[2048];
-                p = jstring(p, tmp, sizeof tmp);
-                if (!p)
-                    return NULL;
-                p--;
-            } else if (*p == '[')
-                lvl++;
-            else if (*p == ']' && --lvl == 0)
-                return p + 1;
-        }
-        return NULL;
-    }
-    if (*p == '"') {
-        char buf[2048];
-        const char *q = jstring(p, buf, sizeof buf);
-        if (!q || jpush(d, key, buf, strlen(buf), 1))
-            return NULL;
-        return q;
-    }
-    const char *s = p;
-    while (*p && *p != ',' && *p != '}' && *p != ']' && *p != ' ' && *p != '\n')
-        p++;
-    if (p == s || jpush(d, key, s, (size_t)(p - s), 0))
-        return NULL;
-    return p;
-}
-
-static char *slurp(const char *path, size_t max)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    char *buf = malloc(max + 1);
-    size_t n = buf ? fread(buf, 1, max, f) : 0;
-    fclose(f);
-    if (!buf)
-        return NULL;
-    buf[n] = '\0';
-    return buf;
-}
-
-/* Parse a JSON file into leaves; 0 on success (d->n may be 0), -1 if absent/invalid. */
-static int jread(const char *path, jdoc *d)
-{
-    memset(d, 0, sizeof *d);
-    char *text = slurp(path, 1 << 20);
-    if (!text)
-        return -1;
-    const char *p = jvalue(d, text, "", 0);
-    free(text);
-    if (!p) {
-        free(d->l);
-        memset(d, 0, sizeof *d);
-        return -1;
-    }
-    return 0;
-}
-
-static const jleaf *jget(const jdoc *d, const char *key)
-{
-    for (int i = 0; i < d->n; i++)
-        if (strcmp(d->l[i].key, key) == 0)
-            return &d->l[i];
-    return NULL;
-}
-
 /* ---- status files ------------------------------------------------------------- */
 
 int lasr_sweep_variant_done(const char *vdir)
 {
     char path[4300];
     snprintf(path, sizeof path, "%s/summary.json", vdir);
-    jdoc d;
-    if (jread(path, &d) != 0)
+    lasr_json_doc d;
+    if (lasr_json_read(path, &d) != 0)
         return 0;
-    const jleaf *s = jget(&d, "status");
+    const lasr_json_leaf *s = lasr_json_get(&d, "status");
     int ok = s && s->is_str && strcmp(s->val, "ok") == 0;
-    free(d.l);
+    lasr_json_free(&d);
     return ok;
 }
 
@@ -267,76 +94,6 @@ void lasr_sweep_clear_status(const char *vdir)
 
 static const char *const fit_columns[] = {"eps_axial", "eps_free_est", "reaction_degree", NULL};
 
-/* Read columns t_days and the first fit column present; n = 0 when unreadable. */
-static int read_curve(const char *path, int min_rank, const char **col, double **t, double **y, int *n)
-{
-    *t = *y = NULL;
-    *n = 0;
-    *col = NULL;
-    FILE *f = fopen(path, "r");
-    if (!f)
-        return -1;
-    char line[8192];
-    if (!fgets(line, sizeof line, f)) {
-        fclose(f);
-        return -1;
-    }
-    line[strcspn(line, "\r\n")] = '\0';
-    int ct = -1, cy = -1, rank = 99, nc = 0;
-    for (char *tok = strtok(line, ","); tok; tok = strtok(NULL, ","), nc++) {
-        if (strcmp(tok, "t_days") == 0)
-            ct = nc;
-        for (int k = 0; fit_columns[k]; k++)
-            if (strcmp(tok, fit_columns[k]) == 0 && k >= min_rank && k < rank) {
-                rank = k;
-                cy = nc;
-            }
-    }
-    if (ct < 0 || cy < 0) {
-        fclose(f);
-        return -1;
-    }
-    *col = fit_columns[rank];
-    int cap = 256;
-    *t = malloc((size_t)cap * sizeof **t);
-    *y = malloc((size_t)cap * sizeof **y);
-    while (*t && *y && fgets(line, sizeof line, f)) {
-        double vt = NAN, vy = NAN;
-        char *p = line;
-        for (int c = 0; c < nc && p; c++) {
-            char *end;
-            double v = strtod(p, &end);
-            if (end == p)
-                v = NAN;
-            if (c == ct)
-                vt = v;
-            if (c == cy)
-                vy = v;
-            p = strchr(end, ',');
-            if (p)
-                p++;
-        }
-        if (!isfinite(vt) || !isfinite(vy))
-            continue;
-        if (*n == cap) {
-            cap *= 2;
-            double *a = realloc(*t, (size_t)cap * sizeof *a), *b = a ? realloc(*y, (size_t)cap * sizeof *b) : NULL;
-            if (!a || !b) {
-                if (a)
-                    *t = a;
-                break;
-            }
-            *t = a;
-            *y = b;
-        }
-        (*t)[*n] = vt;
-        (*y)[*n] = vy;
-        (*n)++;
-    }
-    fclose(f);
-    return 0;
-}
-
 /* ---- rows --------------------------------------------------------------------- */
 
 static const char *const final_keys[] = {"t_days", "reaction_degree", "eps_axial", "eps_lateral",
@@ -375,19 +132,19 @@ static void read_row(const char *dir, const lasr_sweep_variant *v, row *r)
     r->fit_status = -1;
     r->wall_s = NAN;
     char path[4400];
-    jdoc sum, st;
+    lasr_json_doc sum, st;
     snprintf(path, sizeof path, "%s/%s/summary.json", dir, v->id);
-    int have_sum = jread(path, &sum) == 0;
+    int have_sum = lasr_json_read(path, &sum) == 0;
     snprintf(path, sizeof path, "%s/%s/sweep_status.json", dir, v->id);
-    int have_st = jread(path, &st) == 0;
-    const jleaf *l;
-    if (have_st && (l = jget(&st, "exit_code"))) {
+    int have_st = lasr_json_read(path, &st) == 0;
+    const lasr_json_leaf *l;
+    if (have_st && (l = lasr_json_get(&st, "exit_code"))) {
         r->exit_code = atoi(l->val);
         r->have_exit = 1;
     }
-    if (have_st && (l = jget(&st, "wall_s")))
+    if (have_st && (l = lasr_json_get(&st, "wall_s")))
         r->wall_s = strtod(l->val, NULL);
-    if (have_sum && (l = jget(&sum, "status")) && l->is_str)
+    if (have_sum && (l = lasr_json_get(&sum, "status")) && l->is_str)
         snprintf(r->status, sizeof r->status, "%s", strcmp(l->val, "ok") == 0 ? "ok" : "failed");
     else if (r->have_exit)
         snprintf(r->status, sizeof r->status, "%s", r->exit_code == 0 ? "ok" : "failed");
@@ -397,23 +154,21 @@ static void read_row(const char *dir, const lasr_sweep_variant *v, row *r)
         r->exit_code = 0; /* finished before the status record was kept */
         r->have_exit = 1;
     }
-    if (have_sum && (l = jget(&sum, "message")) && l->val[0])
+    if (have_sum && (l = lasr_json_get(&sum, "message")) && l->val[0])
         snprintf(r->message, sizeof r->message, "%s", l->val);
-    else if (have_st && (l = jget(&st, "message")))
+    else if (have_st && (l = lasr_json_get(&st, "message")))
         snprintf(r->message, sizeof r->message, "%s", l->val);
-    if (!isfinite(r->wall_s) && have_sum && (l = jget(&sum, "wall_s")))
+    if (!isfinite(r->wall_s) && have_sum && (l = lasr_json_get(&sum, "wall_s")))
         r->wall_s = strtod(l->val, NULL);
     for (int k = 0; have_sum && final_keys[k]; k++) {
         char key[64];
         snprintf(key, sizeof key, "final.%s", final_keys[k]);
-        if ((l = jget(&sum, key)) && !l->is_str && strcmp(l->val, "null") != 0)
+        if ((l = lasr_json_get(&sum, key)) && !l->is_str && strcmp(l->val, "null") != 0)
             if (snprintf(r->final[k], sizeof r->final[k], "%s", l->val) >= (int)sizeof r->final[k])
                 r->final[k][0] = '\0'; /* not a number lasr writes */
     }
-    if (have_sum)
-        free(sum.l);
-    if (have_st)
-        free(st.l);
+    lasr_json_free(&sum);
+    lasr_json_free(&st);
     if (strcmp(r->status, "ok") != 0)
         return;
     /* The first column of fit_columns that the series holds and that rises (a curve
@@ -421,10 +176,10 @@ static void read_row(const char *dir, const lasr_sweep_variant *v, row *r)
     snprintf(path, sizeof path, "%s/%s/series.csv", dir, v->id);
     for (int rank = 0; fit_columns[rank]; rank++) {
         double *t, *y;
-        int n;
-        const char *col;
-        if (read_curve(path, rank, &col, &t, &y, &n) != 0)
+        int n, which;
+        if (lasr_csv_read_xy(path, "t_days", fit_columns, rank, &which, &t, &y, &n) != LASR_OK)
             break;
+        const char *col = fit_columns[which];
         int st = lasr_larive_fit_curve(n, t, y, &r->fit);
         free(t);
         free(y);
@@ -468,36 +223,6 @@ static void write_row(FILE *f, const lasr_sweep *sw, const lasr_sweep_variant *v
 
 /* ---- Arrhenius ---------------------------------------------------------------- */
 
-typedef struct line_fit {
-    int n;
-    double slope, r2;
-} line_fit;
-
-static line_fit fit_line(int n, const double *x, const double *y)
-{
-    line_fit L = {n, NAN, NAN};
-    if (n < 2)
-        return L;
-    double mx = 0, my = 0;
-    for (int i = 0; i < n; i++) {
-        mx += x[i];
-        my += y[i];
-    }
-    mx /= n;
-    my /= n;
-    double sxx = 0, sxy = 0, syy = 0;
-    for (int i = 0; i < n; i++) {
-        sxx += (x[i] - mx) * (x[i] - mx);
-        sxy += (x[i] - mx) * (y[i] - my);
-        syy += (y[i] - my) * (y[i] - my);
-    }
-    if (!(sxx > 0))
-        return L;
-    L.slope = sxy / sxx;
-    L.r2 = syy > 0 ? sxy * sxy / (sxx * syy) : 1.0;
-    return L;
-}
-
 static int arrhenius(lasr_ctx *ctx, const lasr_sweep *sw, const char *dir, const row *rows,
                      lasr_summary *sum)
 {
@@ -512,10 +237,10 @@ static int arrhenius(lasr_ctx *ctx, const lasr_sweep *sw, const char *dir, const
         return LASR_OK;
     int nv = sw->n_variants;
     int *group = malloc((size_t)nv * sizeof *group), *members = malloc((size_t)nv * sizeof *members);
-    double *x = malloc((size_t)nv * sizeof *x), *yc = malloc((size_t)nv * sizeof *yc),
-           *yl = malloc((size_t)nv * sizeof *yl);
-    if (!group || !members || !x || !yc || !yl) {
-        free(group), free(members), free(x), free(yc), free(yl);
+    double *T = malloc((size_t)nv * sizeof *T), *tc = malloc((size_t)nv * sizeof *tc),
+           *tl = malloc((size_t)nv * sizeof *tl);
+    if (!group || !members || !T || !tc || !tl) {
+        free(group), free(members), free(T), free(tc), free(tl);
         return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
     }
     /* Group = first variant with the same values of every other swept key. */
@@ -536,7 +261,7 @@ static int arrhenius(lasr_ctx *ctx, const lasr_sweep *sw, const char *dir, const
     snprintf(path, sizeof path, "%s/arrhenius.csv", dir);
     FILE *f = fopen(path, "w");
     if (!f) {
-        free(group), free(members), free(x), free(yc), free(yl);
+        free(group), free(members), free(T), free(tc), free(tl);
         return lasr_error(ctx, LASR_ERR_IO, "%s: cannot write: %s", path, strerror(errno));
     }
     fprintf(f, "group,n,Ea_tau_c_kJ_mol,r2_tau_c,Ea_tau_l_kJ_mol,r2_tau_l\n");
@@ -553,18 +278,21 @@ static int arrhenius(lasr_ctx *ctx, const lasr_sweep *sw, const char *dir, const
             if (n > 0 && rows[i].fit_of != rows[members[0]].fit_of)
                 continue;
             char *end;
-            double T = strtod(sw->v[i].values[kt], &end);
+            double Tv = strtod(sw->v[i].values[kt], &end);
             if (end == sw->v[i].values[kt] || *end)
                 continue; /* a temperature history, not a constant: no single 1/T */
-            x[n] = 1.0 / (kelvin ? T : T + 273.15);
-            yc[n] = log(rows[i].fit.p.tau_c);
-            yl[n] = log(rows[i].fit.p.tau_l);
+            T[n] = kelvin ? Tv : Tv + 273.15;
+            tc[n] = rows[i].fit.p.tau_c;
+            tl[n] = rows[i].fit.p.tau_l;
             members[n++] = i;
         }
-        line_fit c = fit_line(n, x, yc), l = fit_line(n, x, yl);
-        if (!isfinite(c.slope) || !isfinite(l.slope))
+        lasr_arrhenius_fit c, l;
+        if (lasr_arrhenius_fit_times(n, T, tc, &c) != LASR_ARRHENIUS_OK ||
+            lasr_arrhenius_fit_times(n, T, tl, &l) != LASR_ARRHENIUS_OK)
             continue;
-        double Ec = GAS_R * c.slope * 1e-3, El = GAS_R * l.slope * 1e-3;
+        double Ec = c.U_kJ_mol, El = l.U_kJ_mol;
+        if (!isfinite(Ec) || !isfinite(El))
+            continue;
         fprintf(f, "%s,%d,%.5g,%.5f,%.5g,%.5f\n", sw->v[g].id, n, Ec, c.r2, El, l.r2);
         n_groups++;
         sc += Ec;
@@ -572,7 +300,7 @@ static int arrhenius(lasr_ctx *ctx, const lasr_sweep *sw, const char *dir, const
         minc = fmin(minc, Ec), maxc = fmax(maxc, Ec), minl = fmin(minl, El), maxl = fmax(maxl, El);
     }
     int bad = fclose(f) != 0;
-    free(group), free(members), free(x), free(yc), free(yl);
+    free(group), free(members), free(T), free(tc), free(tl);
     if (bad)
         return lasr_error(ctx, LASR_ERR_IO, "%s: cannot write (disk full?)", path);
     lasr_summary_str(sum, "arrhenius.temperature_key", sw->keys[kt]);
