@@ -4,25 +4,20 @@
  * YAML, so `--set environment.temperature_C=[[0,20],[30,38]]` works), then the
  * cross-key checks of every table.  Nested maps and dotted keys are equivalent
  * (`specimen: {shape: prism}` = `specimen.shape: prism`).  A key may appear once.
- * Before libyaml builds its (recursive) document tree, the text is scanned for flow
- * nesting deeper than LASR_MAX_DEPTH, so that hostile input cannot exhaust the stack,
- * and then run through libyaml's event parser once, which refuses what a scenario has
- * no use for and could only mislead: anchors and aliases (an alias would share one
- * value between keys and report errors at the anchor's position; an alias bomb stays
- * harmless either way), explicit tags (`!!python/object`, `!!str 5`: the schema alone
- * decides types), and block nesting deeper than LASR_MAX_DEPTH.
+ * The text itself is read and parsed by the hardened YAML reader (yaml_read.c), which
+ * also reads sweep files: size and depth limits, no anchors, aliases or tags, one
+ * document, every refusal with file:line:column.
  */
 #include "scenario_impl.h"
 
 #include "lasr/path.h"
+#include "lasr/yaml_read.h"
 
-#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#define LASR_MAX_FILE_BYTES (4 << 20)
-#define LASR_MAX_DEPTH 64
+static const lasr_yaml_kind scenario_kind = {"scenario", "scenarios", "scenario file"};
 
 static int n_schema_keys(void)
 {
@@ -155,177 +150,6 @@ static int load_mapping(lasr_ctx *ctx, lasr_scenario *s, yaml_document_t *doc, y
     return LASR_OK;
 }
 
-/* Line and column of the first flow nesting deeper than the limit, or 0. */
-static int too_deep(const char *text, size_t len, size_t *line, size_t *col)
-{
-    int depth = 0;
-    char quote = 0;
-    size_t ln = 1, cl = 1;
-    for (size_t i = 0; i < len; i++, cl++) {
-        char c = text[i];
-        if (c == '\n') {
-            ln++;
-            cl = 0;
-            if (quote == 0)
-                continue;
-        }
-        if (quote) {
-            if (c == quote)
-                quote = 0;
-            continue;
-        }
-        if (c == '#') { /* comment to end of line */
-            while (i + 1 < len && text[i + 1] != '\n')
-                i++;
-            continue;
-        }
-        if (c == '"' || c == '\'')
-            quote = c;
-        else if (c == '[' || c == '{') {
-            if (++depth > LASR_MAX_DEPTH) {
-                *line = ln;
-                *col = cl;
-                return 1;
-            }
-        } else if ((c == ']' || c == '}') && depth > 0)
-            depth--;
-    }
-    return 0;
-}
-
-/* Line and column (1-based) of byte `offset` of `text`: libyaml's reader errors (bad
- * UTF-8) carry only an offset. */
-static void offset_mark(const char *text, size_t len, size_t offset, size_t *line, size_t *col)
-{
-    *line = 1;
-    *col = 1;
-    for (size_t i = 0; i < offset && i < len; i++) {
-        if (text[i] == '\n') {
-            (*line)++;
-            *col = 1;
-        } else if (((unsigned char)text[i] & 0xC0) != 0x80) {
-            (*col)++;
-        }
-    }
-}
-
-static int syntax_error(lasr_ctx *ctx, const yaml_parser_t *parser, const char *text, size_t len,
-                        const char *name)
-{
-    size_t line = parser->problem_mark.line + 1, col = parser->problem_mark.column + 1;
-    if (parser->error == YAML_READER_ERROR)
-        offset_mark(text, len, parser->problem_offset, &line, &col);
-    return lasr_error(ctx, LASR_ERR_INPUT, "%s:%zu:%zu: YAML syntax error: %s%s%s", name, line, col,
-                      parser->problem ? parser->problem : "unreadable", parser->context ? " " : "",
-                      parser->context ? parser->context : "");
-}
-
-/* One pass over libyaml's events: syntax errors with their position, and the refusal
- * of anchors, aliases, tags and deep block nesting (see the banner). */
-static int check_events(lasr_ctx *ctx, const char *text, size_t len, const char *name)
-{
-    yaml_parser_t parser;
-    if (!yaml_parser_initialize(&parser))
-        return lasr_error(ctx, LASR_ERR_NOMEM, "%s: cannot initialise the YAML parser", name);
-    yaml_parser_set_input_string(&parser, (const unsigned char *)text, len);
-    int rc = LASR_OK, depth = 0, done = 0;
-    char shown[84];
-    while (rc == LASR_OK && !done) {
-        yaml_event_t ev;
-        if (!yaml_parser_parse(&parser, &ev)) {
-            rc = syntax_error(ctx, &parser, text, len, name);
-            break;
-        }
-        size_t line = ev.start_mark.line + 1, col = ev.start_mark.column + 1;
-        const yaml_char_t *anchor = NULL, *tag = NULL;
-        switch (ev.type) {
-        case YAML_ALIAS_EVENT:
-            rc = lasr_error(ctx, LASR_ERR_INPUT, "%s:%zu:%zu: YAML aliases (*%s) are not supported in "
-                            "scenarios: write the value out", name, line, col,
-                            lasr_value_show((const char *)ev.data.alias.anchor, shown, sizeof shown));
-            break;
-        case YAML_SCALAR_EVENT:
-            anchor = ev.data.scalar.anchor;
-            tag = ev.data.scalar.tag;
-            break;
-        case YAML_SEQUENCE_START_EVENT:
-        case YAML_MAPPING_START_EVENT:
-            anchor = ev.type == YAML_SEQUENCE_START_EVENT ? ev.data.sequence_start.anchor
-                                                          : ev.data.mapping_start.anchor;
-            tag = ev.type == YAML_SEQUENCE_START_EVENT ? ev.data.sequence_start.tag
-                                                       : ev.data.mapping_start.tag;
-            if (++depth > LASR_MAX_DEPTH)
-                rc = lasr_error(ctx, LASR_ERR_INPUT, "%s:%zu:%zu: nesting deeper than %d levels", name,
-                                line, col, LASR_MAX_DEPTH);
-            break;
-        case YAML_SEQUENCE_END_EVENT:
-        case YAML_MAPPING_END_EVENT:
-            depth--;
-            break;
-        case YAML_STREAM_END_EVENT:
-            done = 1;
-            break;
-        default:
-            break;
-        }
-        if (rc == LASR_OK && anchor)
-            rc = lasr_error(ctx, LASR_ERR_INPUT, "%s:%zu:%zu: YAML anchors (&%s) are not supported in "
-                            "scenarios: write each value out", name, line, col,
-                            lasr_value_show((const char *)anchor, shown, sizeof shown));
-        if (rc == LASR_OK && tag)
-            rc = lasr_error(ctx, LASR_ERR_INPUT, "%s:%zu:%zu: YAML tags (%s) are not supported in "
-                            "scenarios: the schema gives every key its type", name, line, col,
-                            lasr_value_show((const char *)tag, shown, sizeof shown));
-        yaml_event_delete(&ev);
-    }
-    yaml_parser_delete(&parser);
-    return rc;
-}
-
-static int parse_text(lasr_ctx *ctx, const char *text, size_t len, const char *name,
-                      yaml_document_t *doc)
-{
-    size_t line, col;
-    if (memchr(text, '\0', len))
-        return lasr_error(ctx, LASR_ERR_INPUT, "%s:1:1: the file holds NUL bytes: not a YAML text file", name);
-    if (too_deep(text, len, &line, &col))
-        return lasr_error(ctx, LASR_ERR_INPUT, "%s:%zu:%zu: nesting deeper than %d levels", name, line,
-                          col, LASR_MAX_DEPTH);
-    int ev_rc = check_events(ctx, text, len, name);
-    if (ev_rc != LASR_OK)
-        return ev_rc;
-    yaml_parser_t parser;
-    if (!yaml_parser_initialize(&parser))
-        return lasr_error(ctx, LASR_ERR_NOMEM, "%s: cannot initialise the YAML parser", name);
-    yaml_parser_set_input_string(&parser, (const unsigned char *)text, len);
-    if (!yaml_parser_load(&parser, doc)) {
-        int rc = syntax_error(ctx, &parser, text, len, name);
-        yaml_parser_delete(&parser);
-        return rc;
-    }
-    /* A second document in one file is ambiguous: reject it. */
-    yaml_document_t extra;
-    if (yaml_parser_load(&parser, &extra)) {
-        int more = yaml_document_get_root_node(&extra) != NULL;
-        size_t l2 = extra.start_mark.line + 1, c2 = extra.start_mark.column + 1;
-        yaml_document_delete(&extra);
-        if (more) {
-            yaml_parser_delete(&parser);
-            yaml_document_delete(doc);
-            return lasr_error(ctx, LASR_ERR_INPUT,
-                              "%s:%zu:%zu: only one YAML document per scenario file (a second one starts here)",
-                              name, l2, c2);
-        }
-    } else {
-        int rc = syntax_error(ctx, &parser, text, len, name);
-        yaml_parser_delete(&parser);
-        yaml_document_delete(doc);
-        return rc;
-    }
-    yaml_parser_delete(&parser);
-    return LASR_OK;
-}
-
 static int apply_set(lasr_ctx *ctx, lasr_scenario *s, const char *arg)
 {
     char where[LASR_ORIGIN_MAX];
@@ -349,7 +173,7 @@ static int apply_set(lasr_ctx *ctx, lasr_scenario *s, const char *arg)
     if (!*text)
         return lasr_error(ctx, LASR_ERR_INPUT, "%s: %s: empty value", where, key);
     yaml_document_t doc;
-    int rc = parse_text(ctx, text, strlen(text), where, &doc);
+    int rc = lasr_yaml_parse(ctx, text, strlen(text), where, &scenario_kind, &doc);
     if (rc != LASR_OK)
         return rc;
     yaml_node_t *root = yaml_document_get_root_node(&doc);
@@ -382,7 +206,7 @@ static int init_defaults(lasr_ctx *ctx, lasr_scenario *s)
             yaml_document_t doc;
             char where[600];
             snprintf(where, sizeof where, "default of %s", k->key);
-            int rc = parse_text(ctx, k->def, strlen(k->def), where, &doc);
+            int rc = lasr_yaml_parse(ctx, k->def, strlen(k->def), where, &scenario_kind, &doc);
             if (rc == LASR_OK) {
                 rc = lasr_value_parse(ctx, k, &doc, yaml_document_get_root_node(&doc), where, 0, where, v);
                 yaml_document_delete(&doc);
@@ -407,10 +231,8 @@ int lasr_scenario_load_string(lasr_ctx *ctx, const char *yaml, const char *name,
     size_t len = strlen(yaml);
     yaml_document_t doc;
     int have_doc = 0;
-    if (rc == LASR_OK && len > LASR_MAX_FILE_BYTES)
-        rc = lasr_error(ctx, LASR_ERR_INPUT, "%s:1:1: scenario larger than %d bytes", name, LASR_MAX_FILE_BYTES);
     if (rc == LASR_OK) {
-        rc = parse_text(ctx, yaml, len, name, &doc);
+        rc = lasr_yaml_parse(ctx, yaml, len, name, &scenario_kind, &doc);
         have_doc = rc == LASR_OK;
     }
     if (rc == LASR_OK) {
@@ -444,31 +266,12 @@ int lasr_scenario_load(lasr_ctx *ctx, const char *path, int n_set, char *const *
                        lasr_scenario **out)
 {
     *out = NULL;
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return lasr_error(ctx, LASR_ERR_INPUT, "%s: cannot open the scenario: %s", path, strerror(errno));
-    char *buf = malloc(LASR_MAX_FILE_BYTES + 2);
-    if (!buf) {
-        fclose(f);
-        return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
-    }
-    size_t len = fread(buf, 1, LASR_MAX_FILE_BYTES + 1, f);
-    int read_error = ferror(f);
-    fclose(f);
-    if (read_error) {
-        free(buf);
-        return lasr_error(ctx, LASR_ERR_INPUT, "%s: cannot read the scenario (is it a folder?)", path);
-    }
-    if (len > LASR_MAX_FILE_BYTES) {
-        free(buf);
-        return lasr_error(ctx, LASR_ERR_INPUT, "%s:1:1: scenario larger than %d bytes", path, LASR_MAX_FILE_BYTES);
-    }
-    if (memchr(buf, '\0', len)) {
-        free(buf);
-        return lasr_error(ctx, LASR_ERR_INPUT, "%s:1:1: the file holds NUL bytes: not a YAML text file", path);
-    }
-    buf[len] = '\0';
-    int rc = lasr_scenario_load_string(ctx, buf, path, n_set, set, out);
+    char *buf;
+    size_t len;
+    int rc = lasr_yaml_read_file(ctx, path, &scenario_kind, &buf, &len);
+    if (rc != LASR_OK)
+        return rc;
+    rc = lasr_scenario_load_string(ctx, buf, path, n_set, set, out);
     free(buf);
     return rc;
 }

@@ -2,9 +2,12 @@
  * variants: the Cartesian product of `grid` (first key outermost, last fastest) or the
  * tuples of `list`, times the seeds (innermost).  Each variant is a list of
  * "KEY=VALUE" overrides of the base scenario, the --set mechanism of `lasr run`, so a
- * variant is validated exactly like `lasr run BASE --set ...` would be. */
+ * variant is validated exactly like `lasr run BASE --set ...` would be.  The file is read
+ * by the hardened YAML reader of scenarios (yaml_read.h): size and depth limits, no
+ * anchors, aliases or tags, one document, errors with file:line:column. */
 #include "lasr/path.h"
 #include "lasr/sweep.h"
+#include "lasr/yaml_read.h"
 
 #include <errno.h>
 #include <stdio.h>
@@ -13,8 +16,9 @@
 #include <sys/stat.h>
 #include <yaml.h>
 
-#define MAX_FILE_BYTES (4 << 20)
 #define VALUE_MAX 4096
+
+static const lasr_yaml_kind sweep_kind = {"sweep file", "sweep files", "sweep file"};
 
 static const lasr_key_def sweep_keys[] = {
     {"base", LASR_T_STRING, NULL, 0, 0, 0, "", NULL,
@@ -619,31 +623,16 @@ int lasr_sweep_load_string(lasr_ctx *ctx, const char *yaml, const char *name, in
         lasr_sweep_destroy(&sw);
         return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
     }
-    size_t len = strlen(yaml);
-    if (len > MAX_FILE_BYTES) {
-        lasr_sweep_destroy(&sw);
-        return lasr_error(ctx, LASR_ERR_INPUT, "%s:1:1: sweep file larger than %d bytes", name, MAX_FILE_BYTES);
-    }
-    yaml_parser_t parser;
     yaml_document_t doc;
-    if (!yaml_parser_initialize(&parser)) {
-        lasr_sweep_destroy(&sw);
-        return lasr_error(ctx, LASR_ERR_NOMEM, "%s: cannot initialise the YAML parser", name);
-    }
-    yaml_parser_set_input_string(&parser, (const unsigned char *)yaml, len);
-    if (!yaml_parser_load(&parser, &doc)) {
-        int rc = lasr_error(ctx, LASR_ERR_INPUT, "%s:%zu:%zu: YAML syntax error: %s", name,
-                            parser.problem_mark.line + 1, parser.problem_mark.column + 1,
-                            parser.problem ? parser.problem : "unreadable");
-        yaml_parser_delete(&parser);
+    int rc = lasr_yaml_parse(ctx, yaml, strlen(yaml), name, &sweep_kind, &doc);
+    if (rc != LASR_OK) {
         lasr_sweep_destroy(&sw);
         return rc;
     }
-    yaml_parser_delete(&parser);
     parse p = {ctx, &doc, name};
     expand e;
     memset(&e, 0, sizeof e);
-    int rc = read_root(&p, yaml_document_get_root_node(&doc), sw, &e, check_base);
+    rc = read_root(&p, yaml_document_get_root_node(&doc), sw, &e, check_base);
     yaml_document_delete(&doc);
     if (rc == LASR_OK)
         rc = build_variants(ctx, &e, sw);
@@ -661,25 +650,12 @@ int lasr_sweep_load_string(lasr_ctx *ctx, const char *yaml, const char *name, in
 int lasr_sweep_load(lasr_ctx *ctx, const char *path, int n_cli, char *const *cli_set, lasr_sweep **out)
 {
     *out = NULL;
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return lasr_error(ctx, LASR_ERR_INPUT, "%s: cannot open the sweep file: %s", path, strerror(errno));
-    char *buf = malloc(MAX_FILE_BYTES + 2);
-    if (!buf) {
-        fclose(f);
-        return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
-    }
-    size_t len = fread(buf, 1, MAX_FILE_BYTES + 1, f);
-    int bad = ferror(f);
-    fclose(f);
-    if (bad || len > MAX_FILE_BYTES || memchr(buf, '\0', len)) {
-        free(buf);
-        return lasr_error(ctx, LASR_ERR_INPUT, "%s:1:1: %s", path,
-                          bad ? "cannot read the sweep file (is it a folder?)"
-                              : len > MAX_FILE_BYTES ? "sweep file larger than 4 MiB" : "the file holds NUL bytes");
-    }
-    buf[len] = '\0';
-    int rc = lasr_sweep_load_string(ctx, buf, path, n_cli, cli_set, 1, out);
+    char *buf;
+    size_t len;
+    int rc = lasr_yaml_read_file(ctx, path, &sweep_kind, &buf, &len);
+    if (rc != LASR_OK)
+        return rc;
+    rc = lasr_sweep_load_string(ctx, buf, path, n_cli, cli_set, 1, out);
     free(buf);
     return rc;
 }
