@@ -51,8 +51,30 @@ typedef struct lasr_geom_config {
     int64_t max_attempts_per_particle; /* placement gives up after this many rejections of one particle */
 } lasr_geom_config;
 
-/* Specimen volume, mm³. */
+/* Specimen geometry of prism and cylinder (specimen.c).  Volume, mm³ (−1 for an
+ * external mesh, whose volume only the mesh knows). */
 double lasr_specimen_volume(const lasr_specimen *s);
+/* LASR_ERR_INPUT unless a prism or cylinder with positive dimensions (what can be generated). */
+int lasr_specimen_check(lasr_ctx *ctx, const lasr_specimen *s);
+/* Edges of the bounding box [0, box[0]]×[0, box[1]]×[0, box[2]], mm. */
+void lasr_specimen_box(const lasr_specimen *s, double box[3]);
+/* The region where a sphere of radius r keeps a clearance `clear` from the surface (both
+ * mm): 1 if centre p lies in it; 1 if the box [lo, hi] meets it; its volume; a uniform
+ * random point of it (three uniforms drawn from rng). */
+int lasr_specimen_holds(const lasr_specimen *s, double r, double clear, const double *p);
+int lasr_specimen_box_meets(const lasr_specimen *s, double r, double clear, const double *lo,
+                            const double *hi);
+double lasr_specimen_inner_volume(const lasr_specimen *s, double r, double clear);
+void lasr_specimen_draw(const lasr_specimen *s, double r, double clear, gsl_rng *rng, double *p);
+
+/* The one seeding rule (seed.c): a generator per purpose, seeded from mesostructure.seed
+ * and the purpose's stream by SplitMix64, so the same seed gives the same draws in every
+ * scene that makes them. */
+typedef enum { LASR_STREAM_SIEVE = 1, LASR_STREAM_PLACEMENT = 2, LASR_STREAM_BOUNDARY = 3 } lasr_rng_stream;
+/* The 32-bit seed of a stream's mt19937 generator. */
+unsigned long lasr_seed_derive(uint64_t seed, lasr_rng_stream stream);
+/* An mt19937 generator seeded with lasr_seed_derive (gsl_rng_free it); NULL if out of memory. */
+gsl_rng *lasr_rng_create(uint64_t seed, lasr_rng_stream stream);
 
 /* Whole pipeline.  Stages are timed into `t` (may be NULL): "sieve", "placement",
  * "boundary", "delaunay", "tessellation".  A fraction that cannot be packed returns

@@ -2,12 +2,10 @@
  * sieve → placement → boundary nodes → Delaunay → tessellation, each stage timed.
  *
  * Determinism: one mt19937 generator per purpose (sieve, placement, boundary jitter),
- * each seeded with a 32-bit value derived from cfg->seed by SplitMix64 (Steele, Lea &
- * Flood 2014) with a distinct stream constant, so the streams do not overlap in an
- * obvious way and the same seed gives the same bytes.  GSL's mt19937 uses only 32 bits
- * of its seed, hence the folding of the 64-bit hash.
- * Specimen volume is exact: prism abc, cylinder πR²h.  For the cylinder the tessellated
- * volume is that of the polygonal hull of the boundary nodes, slightly smaller.
+ * seeded from cfg->seed by the one seeding rule (seed.c), so the same seed gives the
+ * same bytes.  The specimen volume is exact (specimen.c); for the cylinder the
+ * tessellated volume is that of the polygonal hull of the boundary nodes, slightly
+ * smaller.
  */
 #include "lasr/geom.h"
 
@@ -15,54 +13,12 @@
 #include <stdlib.h>
 #include <string.h>
 
-enum { STREAM_SIEVE = 1, STREAM_PLACEMENT = 2, STREAM_BOUNDARY = 3 };
-
-static unsigned long derive_seed(uint64_t seed, uint64_t stream)
-{
-    uint64_t z = seed + stream * 0x9E3779B97F4A7C15ull;
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    return (unsigned long)((z ^ (z >> 32)) & 0xffffffffull);
-}
-
-static gsl_rng *make_rng(uint64_t seed, uint64_t stream)
-{
-    gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
-    if (r)
-        gsl_rng_set(r, derive_seed(seed, stream));
-    return r;
-}
-
-double lasr_specimen_volume(const lasr_specimen *s)
-{
-    switch (s->shape) {
-    case LASR_SHAPE_PRISM:
-        return s->size[0] * s->size[1] * s->size[2];
-    case LASR_SHAPE_CYLINDER:
-        return M_PI * 0.25 * s->diameter * s->diameter * s->height;
-    default:
-        return -1.0; /* external: only the mesh knows (sum of tet volumes) */
-    }
-}
-
 static int check_config(lasr_ctx *ctx, const lasr_geom_config *c)
 {
-    const lasr_specimen *s = &c->specimen;
     const lasr_mix *x = &c->mix;
-    if (s->shape == LASR_SHAPE_PRISM) {
-        if (!(s->size[0] > 0 && s->size[1] > 0 && s->size[2] > 0))
-            return lasr_error(ctx, LASR_ERR_INPUT, "prism edges must be > 0 (got %g x %g x %g mm)",
-                              s->size[0], s->size[1], s->size[2]);
-    } else if (s->shape == LASR_SHAPE_CYLINDER) {
-        if (!(s->diameter > 0 && s->height > 0))
-            return lasr_error(ctx, LASR_ERR_INPUT,
-                              "cylinder diameter and height must be > 0 (got %g, %g mm)",
-                              s->diameter, s->height);
-    } else {
-        return lasr_error(ctx, LASR_ERR_INPUT,
-                          "mesh generation supports prism and cylinder specimens only");
-    }
+    int status = lasr_specimen_check(ctx, &c->specimen);
+    if (status)
+        return status;
     if (!(x->d_min > 0 && x->d_max > x->d_min))
         return lasr_error(ctx, LASR_ERR_INPUT, "need 0 < d_min < d_max (got %g, %g mm)", x->d_min,
                           x->d_max);
@@ -91,8 +47,9 @@ int lasr_mesh_generate(lasr_ctx *ctx, const lasr_geom_config *cfg, lasr_timings 
         return status;
     const lasr_specimen *s = &cfg->specimen;
     double d0 = cfg->mix.d_min, vspec = lasr_specimen_volume(s);
-    gsl_rng *rs = make_rng(cfg->seed, STREAM_SIEVE), *rp = make_rng(cfg->seed, STREAM_PLACEMENT),
-            *rb = make_rng(cfg->seed, STREAM_BOUNDARY);
+    gsl_rng *rs = lasr_rng_create(cfg->seed, LASR_STREAM_SIEVE),
+            *rp = lasr_rng_create(cfg->seed, LASR_STREAM_PLACEMENT),
+            *rb = lasr_rng_create(cfg->seed, LASR_STREAM_BOUNDARY);
     double *d = NULL, *xa = NULL, *xb = NULL;
     uint8_t *sb = NULL;
     int64_t na = 0, nb = 0;

@@ -3,7 +3,7 @@
  * Diameters arrive sorted largest first.  For each one a centre is drawn uniformly in
  * the region where the sphere keeps the clearance c = surface_clearance·d0 from the
  * specimen surface (prism: r + c ≤ x_k ≤ L_k − r − c; cylinder: ρ ≤ R − r − c,
- * r + c ≤ z ≤ h − r − c), so the surface test never rejects.  A draw is rejected if
+ * r + c ≤ z ≤ h − r − c; specimen.c), so the surface test never rejects.  A draw is rejected if
  *     |x − x_j| < (d + d_j)/2 + κ·d0
  * for any placed particle j.  Neighbours come from a uniform grid with cells no smaller
  * than d_max + κ·d0 (the largest interaction distance), so only the 27 surrounding
@@ -99,37 +99,6 @@ static void strike(freegrid *f, int64_t c)
     f->pos[c] = -1;
 }
 
-/* 1 if the closed box [lo, hi] meets the admissible centre region of radius r. */
-static int box_admissible(const lasr_specimen *s, double r, double clear, const double *lo,
-                          const double *hi)
-{
-    double m = r + clear;
-    if (s->shape == LASR_SHAPE_CYLINDER) {
-        double R = 0.5 * s->diameter, q = 0.0;
-        if (hi[2] < m || lo[2] > s->height - m)
-            return 0;
-        for (int k = 0; k < 2; k++) { /* distance of the axis from the box, in xy */
-            double t = fmax(lo[k] - R, fmax(R - hi[k], 0.0));
-            q += t * t;
-        }
-        return R - m >= 0 && q <= (R - m) * (R - m);
-    }
-    for (int k = 0; k < 3; k++)
-        if (hi[k] < m || lo[k] > s->size[k] - m)
-            return 0;
-    return 1;
-}
-
-static double admissible_volume(const lasr_specimen *s, double r, double clear)
-{
-    double m = r + clear;
-    if (s->shape == LASR_SHAPE_CYLINDER) {
-        double a = 0.5 * s->diameter - m;
-        return M_PI * a * a * (s->height - 2.0 * m);
-    }
-    return (s->size[0] - 2.0 * m) * (s->size[1] - 2.0 * m) * (s->size[2] - 2.0 * m);
-}
-
 static int freegrid_init(freegrid *f, const lasr_specimen *s, const double *box, double d_s,
                          double clear, int64_t n_particles)
 {
@@ -157,7 +126,7 @@ static int freegrid_init(freegrid *f, const lasr_specimen *s, const double *box,
             for (int64_t ix = 0; ix < f->n[0]; ix++, c++) {
                 double lo[3] = {ix * f->h[0], iy * f->h[1], iz * f->h[2]};
                 double hi[3] = {lo[0] + f->h[0], lo[1] + f->h[1], lo[2] + f->h[2]};
-                if (box_admissible(s, 0.5 * d_s, clear, lo, hi)) {
+                if (lasr_specimen_box_meets(s, 0.5 * d_s, clear, lo, hi)) {
                     f->pos[c] = f->nfree;
                     f->list[f->nfree++] = c;
                 } else {
@@ -201,36 +170,6 @@ static void draw_free(const freegrid *f, gsl_rng *rng, double *p)
     p[2] = ((double)iz + gsl_rng_uniform(rng)) * f->h[2];
 }
 
-/* 1 if a centre at p keeps the sphere of radius r clear of the surface. */
-static int inside(const lasr_specimen *s, double r, double clear, const double *p)
-{
-    double m = r + clear;
-    if (s->shape == LASR_SHAPE_CYLINDER) {
-        double R = 0.5 * s->diameter, dx = p[0] - R, dy = p[1] - R;
-        return p[2] >= m && p[2] <= s->height - m && dx * dx + dy * dy <= (R - m) * (R - m);
-    }
-    for (int k = 0; k < 3; k++)
-        if (p[k] < m || p[k] > s->size[k] - m)
-            return 0;
-    return 1;
-}
-
-/* Uniform draw of a centre in the admissible region of a sphere of radius r. */
-static void draw_centre(const lasr_specimen *s, double r, double clear, gsl_rng *rng, double *p)
-{
-    double u0 = gsl_rng_uniform(rng), u1 = gsl_rng_uniform(rng), u2 = gsl_rng_uniform(rng);
-    if (s->shape == LASR_SHAPE_CYLINDER) {
-        double R = 0.5 * s->diameter, rho = (R - r - clear) * sqrt(u0), th = 2.0 * M_PI * u1;
-        p[0] = R + rho * cos(th);
-        p[1] = R + rho * sin(th);
-        p[2] = r + clear + u2 * (s->height - 2.0 * (r + clear));
-    } else {
-        double u[3] = {u0, u1, u2};
-        for (int k = 0; k < 3; k++)
-            p[k] = r + clear + u[k] * (s->size[k] - 2.0 * (r + clear));
-    }
-}
-
 int lasr_place_aggregates(lasr_ctx *ctx, const lasr_geom_config *cfg, int64_t n,
                           const double *d, gsl_rng *rng, double *x)
 {
@@ -245,13 +184,7 @@ int lasr_place_aggregates(lasr_ctx *ctx, const lasr_geom_config *cfg, int64_t n,
                           (int)s->shape);
 
     double box[3];
-    if (s->shape == LASR_SHAPE_CYLINDER) {
-        box[0] = box[1] = s->diameter;
-        box[2] = s->height;
-    } else {
-        for (int k = 0; k < 3; k++)
-            box[k] = s->size[k];
-    }
+    lasr_specimen_box(s, box);
     /* The largest particle must fit with its clearance. */
     double rmax = 0.5 * d[0];
     double room = s->shape == LASR_SHAPE_CYLINDER
@@ -304,14 +237,14 @@ int lasr_place_aggregates(lasr_ctx *ctx, const lasr_geom_config *cfg, int64_t n,
     for (int64_t i = 0; i < n; i++) {
         double p[3];
         int64_t attempt = 0;
-        double vadm = admissible_volume(s, 0.5 * d[i], clear);
+        double vadm = lasr_specimen_inner_volume(s, 0.5 * d[i], clear);
         for (;;) {
             if (fg.nfree > 0 && (double)fg.nfree * hcell < vadm) {
                 draw_free(&fg, rng, p);
-                if (inside(s, 0.5 * d[i], clear, p) && is_free(&g, x, d, p, d[i], gap))
+                if (lasr_specimen_holds(s, 0.5 * d[i], clear, p) && is_free(&g, x, d, p, d[i], gap))
                     break;
             } else if (fg.nfree > 0) {
-                draw_centre(s, 0.5 * d[i], clear, rng, p);
+                lasr_specimen_draw(s, 0.5 * d[i], clear, rng, p);
                 if (is_free(&g, x, d, p, d[i], gap))
                     break;
             }
