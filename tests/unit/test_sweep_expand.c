@@ -1,6 +1,7 @@
 /* test_sweep_expand.c — sweep file expansion (sweep.h): grid order (first key outermost,
  * seeds innermost), list tuples with missing keys, overrides applied as --set text,
- * variant ids, and the errors with file:line:col. */
+ * variant ids, and the errors with file:line:col, including the refusals of the hardened
+ * YAML reader (anchors, tags, a second document, deep nesting, a folder). */
 #include "lasr/sweep.h"
 #include "testlib.h"
 
@@ -126,6 +127,22 @@ int main(void)
                      "dir/s.yaml:3:1", "also swept"));
     CHECK(fails_with(ctx, "base: b.yaml\nseeds: 0\n", "dir/s.yaml:2:8", "seeds"));
     CHECK(fails_with(ctx, "base: b.yaml\ngrid: [1, 2\n", "dir/s.yaml:", "YAML syntax error"));
+    /* The hardened YAML reader of scenarios reads sweep files too (yaml_read.h). */
+    CHECK(fails_with(ctx, "base: &b b.yaml\n", "dir/s.yaml:1:7", "YAML anchors (&b) are not supported in sweep files"));
+    CHECK(fails_with(ctx, "base: b.yaml\ngrid: {asr.alkali_kg_m3: !!seq [4]}\n", "dir/s.yaml:2:26",
+                     "YAML tags (tag:yaml.org,2002:seq) are not supported"));
+    CHECK(fails_with(ctx, "base: b.yaml\n---\nbase: c.yaml\n", "dir/s.yaml:2:1",
+                     "only one YAML document per sweep file"));
+    char deep[200] = "base: b.yaml\nset: ";
+    for (int i = 0; i < 70; i++)
+        strcat(deep, "[");
+    CHECK(fails_with(ctx, deep, "dir/s.yaml:2:", "nesting deeper than 64 levels"));
+    lasr_error_clear(ctx);
+    CHECK(lasr_sweep_load(ctx, lasr_test_source_path("scenarios"), 0, NULL, &sw) == LASR_ERR_INPUT && !sw &&
+          strstr(ctx->message, "cannot read the sweep file (is it a folder?)"));
+    lasr_error_clear(ctx);
+    CHECK(lasr_sweep_load(ctx, "no/such/sweep.yaml", 0, NULL, &sw) == LASR_ERR_INPUT && !sw &&
+          strstr(ctx->message, "no/such/sweep.yaml: cannot open the sweep file"));
     /* The base must exist when checked (lasr_sweep_load does). */
     lasr_error_clear(ctx);
     CHECK(lasr_sweep_load_string(ctx, "base: no_such_scene.yaml\n", "dir/s.yaml", 0, NULL, 1, &sw) == LASR_ERR_INPUT &&
