@@ -19,7 +19,7 @@ enum { FACETS_PER_TET = 12 }; /* facet f lies in tetrahedron f / 12 (mesh.h) */
 typedef struct shared_points {
     double *xyz;   /* [3 n] distinct points */
     int64_t n, cap;
-    int64_t *slot; /* open-addressing table of point indices, -1 empty */
+    int32_t *slot; /* open-addressing table of point indices, -1 empty */
     int64_t n_slot;
     int32_t *tri;  /* [3 n_facets] */
 } shared_points;
@@ -45,11 +45,10 @@ static uint64_t hash_point(const double *p)
 
 static int same_point(const double *a, const double *b) { return a[0] == b[0] && a[1] == b[1] && a[2] == b[2]; }
 
-/* Rebuild the table at twice the size (or at its first size). */
-static int grow_table(shared_points *sp)
+/* Rebuild the table at n_slot slots (a power of two). */
+static int resize_table(shared_points *sp, int64_t n_slot)
 {
-    int64_t n_slot = sp->n_slot ? 2 * sp->n_slot : 1 << 16;
-    int64_t *slot = malloc((size_t)n_slot * sizeof *slot);
+    int32_t *slot = malloc((size_t)n_slot * sizeof *slot);
     if (!slot)
         return -1;
     memset(slot, 0xff, (size_t)n_slot * sizeof *slot);
@@ -57,7 +56,7 @@ static int grow_table(shared_points *sp)
         uint64_t h = hash_point(sp->xyz + 3 * k) & (uint64_t)(n_slot - 1);
         while (slot[h] >= 0)
             h = (h + 1) & (uint64_t)(n_slot - 1);
-        slot[h] = k;
+        slot[h] = (int32_t)k;
     }
     free(sp->slot);
     sp->slot = slot;
@@ -68,14 +67,14 @@ static int grow_table(shared_points *sp)
 /* Index of point p, appended when new; -1 when out of memory. */
 static int64_t point_index(shared_points *sp, const double *p)
 {
-    if (2 * (sp->n + 1) > sp->n_slot && grow_table(sp) != 0)
+    if (2 * (sp->n + 1) > sp->n_slot && resize_table(sp, 2 * sp->n_slot) != 0)
         return -1;
     uint64_t mask = (uint64_t)(sp->n_slot - 1), h = hash_point(p) & mask;
     for (; sp->slot[h] >= 0; h = (h + 1) & mask)
         if (same_point(sp->xyz + 3 * sp->slot[h], p))
             return sp->slot[h];
     if (sp->n == sp->cap) {
-        int64_t cap = sp->cap ? 2 * sp->cap : 1 << 16;
+        int64_t cap = 2 * sp->cap;
         double *x = realloc(sp->xyz, (size_t)(3 * cap) * sizeof *x);
         if (!x)
             return -1;
@@ -83,7 +82,7 @@ static int64_t point_index(shared_points *sp, const double *p)
         sp->cap = cap;
     }
     memcpy(sp->xyz + 3 * sp->n, p, 3 * sizeof *p);
-    sp->slot[h] = sp->n;
+    sp->slot[h] = (int32_t)sp->n;
     return sp->n++;
 }
 
@@ -101,7 +100,7 @@ static int index_tet(shared_points *sp, const double *vert, int64_t f0, int64_t 
             k++;
         if (k == n_loc) {
             int64_t id = point_index(sp, p);
-            if (id < 0 || id > INT32_MAX)
+            if (id < 0 || id >= INT32_MAX)
                 return id < 0 ? -1 : -2;
             loc[n_loc] = p;
             loc_id[n_loc++] = (int32_t)id;
@@ -111,12 +110,20 @@ static int index_tet(shared_points *sp, const double *vert, int64_t f0, int64_t 
     return 0;
 }
 
+/* Sized for about POINTS_PER_TET distinct points per tetrahedron (a Delaunay mesh shares
+ * its face and edge points among neighbours); the arrays grow when a mesh has more. */
+enum { POINTS_PER_TET = 6 };
+
 static int build_shared_points(lasr_ctx *ctx, const lasr_mesh *m, shared_points *sp)
 {
     memset(sp, 0, sizeof *sp);
-    int64_t nf = m->n_facets;
+    int64_t nf = m->n_facets, guess = POINTS_PER_TET * (nf / FACETS_PER_TET + 1), n_slot = 1 << 10;
+    while (n_slot < 2 * guess)
+        n_slot *= 2;
     sp->tri = malloc((size_t)(3 * nf + 1) * sizeof *sp->tri);
-    int bad = sp->tri ? 0 : -1;
+    sp->xyz = malloc((size_t)(3 * guess) * sizeof *sp->xyz);
+    sp->cap = guess;
+    int bad = sp->tri && sp->xyz && resize_table(sp, n_slot) == 0 ? 0 : -1;
     for (int64_t f0 = 0; !bad && f0 < nf; f0 += FACETS_PER_TET)
         bad = index_tet(sp, m->facet_vertex, f0, f0 + FACETS_PER_TET < nf ? f0 + FACETS_PER_TET : nf);
     free(sp->slot);

@@ -39,3 +39,10 @@ target_include_directories(bench_law PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT
 target_compile_options(bench_law PRIVATE ${LASR_WARNINGS})
 set_target_properties(bench_law PROPERTIES LINKER_LANGUAGE CXX
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+
+# Mesh output (issue 15): lasr_h5_write_mesh under each filter and chunk setting.
+add_executable(bench_h5_mesh bench_h5_mesh.c)
+target_link_libraries(bench_h5_mesh PRIVATE lasr_lib)
+target_compile_options(bench_h5_mesh PRIVATE ${LASR_WARNINGS})
+set_target_properties(bench_h5_mesh PROPERTIES LINKER_LANGUAGE CXX
+  RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
