@@ -5,8 +5,9 @@
  * value is the next argument or attached ("-oDIR", "--output=DIR").  A flag takes no
  * value.  An option that exists but belongs to other subcommands is refused as such
  * ("--restart: not an option of lasr sweep"), so that a misplaced option is never
- * silently ignored.  Every usage error is one line on stderr and exit code 2; a failed
- * command reports its error once through lasr_cli_fail. */
+ * silently ignored.  A usage error is one "lasr: error:" line on stderr, followed by the
+ * pointer to --help, and exit code 2; a failed command reports its error once through
+ * lasr_cli_fail. */
 #include "cli.h"
 
 #include <stdarg.h>
