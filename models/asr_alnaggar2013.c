@@ -56,6 +56,7 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -354,15 +355,15 @@ static void op_abstol(const void *par, double atol, int64_t n, const double *aux
     }
 }
 
-static void op_rhs(const void *par, const lasr_asr_env *env, int64_t n, const double *aux,
-                   const double *y, double *ydot)
+static int op_rhs(const void *par, const lasr_asr_env *env, int64_t n, const double *aux,
+                  const double *y, double *ydot)
 {
     const lasr_asr_alnaggar_params *p = par;
     double fa = front_factor(p, env);
     if (p->quasi_static) {
         for (int64_t i = 0; i < n; i++)
             ydot[i] = aux[N_AUX * i + AUX_CLOCK] * fa;
-        return;
+        return 0;
     }
     double cap = capacity_factor(p, env), r = imbibition_rate(p, env);
     int with_eta = p->eta > 0.0;
@@ -374,16 +375,17 @@ static void op_rhs(const void *par, const lasr_asr_env *env, int64_t n, const do
         double rate = with_eta ? r * exp(-a[AUX_ETA] * m) : r;
         ydot[2 * i + 1] = rate * drive;
     }
+    return 0;
 }
 
-static void op_jac(const void *par, const lasr_asr_env *env, int64_t n, const double *aux,
-                   const double *y, double *blk)
+static int op_jac(const void *par, const lasr_asr_env *env, int64_t n, const double *aux,
+                  const double *y, double *blk)
 {
     const lasr_asr_alnaggar_params *p = par;
     if (p->quasi_static) {
         for (int64_t i = 0; i < n; i++)
             blk[i] = 0.0;
-        return;
+        return 0;
     }
     double cap = capacity_factor(p, env), r = imbibition_rate(p, env);
     int with_eta = p->eta > 0.0;
@@ -398,11 +400,12 @@ static void op_jac(const void *par, const lasr_asr_env *env, int64_t n, const do
         J[2] = rate * cap * lasr_asr_dreacted_ds(s);
         J[3] = -rate * (1.0 + (with_eta ? a[AUX_ETA] * drive : 0.0));
     }
+    return 0;
 }
 
 static void op_observe(const void *par, const lasr_asr_env *env, int64_t n, const double *D,
                        const double *aux, const double *y, double *alpha, double *M_kg,
-                       double *dD_mm)
+                       double *dD_mm, double *gel_kg)
 {
     const lasr_asr_alnaggar_params *p = par;
     double cap = capacity_factor(p, env);
@@ -418,11 +421,51 @@ static void op_observe(const void *par, const lasr_asr_env *env, int64_t n, cons
             M_kg[i] = M;
         if (dD_mm)
             dD_mm[i] = lasr_asr_dD(D[i], M);
+        if (gel_kg)
+            gel_kg[i] = lasr_asr_gel_mass(p, D[i], s);
     }
+}
+
+static double op_facet_eigenstrain(const void *par, double D_i, double dD_i, double D_j, double dD_j,
+                                   double ell)
+{
+    (void)D_i, (void)D_j;
+    return lasr_asr_facet_eigenstrain(dD_i, dD_j, ((const lasr_asr_alnaggar_params *)par)->delta_c, ell);
+}
+
+static int op_params_from(void *par, const lasr_param_reader *r)
+{
+    lasr_asr_alnaggar_params *p = par;
+    lasr_asr_alnaggar_defaults(p);
+    for (const lasr_key_def *k = lasr_keys_asr_alnaggar2013; k->key; k++) {
+        int rc = k->type == LASR_T_DOUBLE ? lasr_asr_alnaggar_set_num(p, k->key, r->num(r->src, k->key))
+                                          : lasr_asr_alnaggar_set_choice(p, k->key, r->text(r->src, k->key));
+        if (rc != 0)
+            return -1;
+    }
+    p->c_a = r->num(r->src, "asr.alkali_kg_m3");
+    return 0;
+}
+
+static int op_check(const void *par, const char **key, char *msg, size_t len)
+{
+    const lasr_asr_alnaggar_params *p = par;
+    if (!(p->c_a1 > p->c_a0)) {
+        *key = "asr.alkali_saturation_kg_m3";
+        snprintf(msg, len, "must exceed asr.alkali_threshold_kg_m3 = %g (got %g)", p->c_a0, p->c_a1);
+        return 1;
+    }
+    return 0;
 }
 
 const lasr_asr_ops lasr_asr_alnaggar2013_ops = {
     .name = "alnaggar2013",
+    .doc = "diffusion-controlled reaction front and water imbibition per aggregate "
+           "(Alnaggar, Cusatis & Di Luzio 2013; seed Eqs. 4-6)",
+    .keys = lasr_keys_asr_alnaggar2013,
+    .params_size = sizeof(lasr_asr_alnaggar_params),
+    .params_from = op_params_from,
+    .check = op_check,
     .n_aux = N_AUX,
     .n_state = op_n_state,
     .prepare = op_prepare,
@@ -430,5 +473,7 @@ const lasr_asr_ops lasr_asr_alnaggar2013_ops = {
     .abstol = op_abstol,
     .rhs = op_rhs,
     .jac = op_jac,
+    .observables = LASR_ASR_OBS_WATER | LASR_ASR_OBS_GEL,
     .observe = op_observe,
+    .facet_eigenstrain = op_facet_eigenstrain,
 };

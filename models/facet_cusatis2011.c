@@ -624,10 +624,76 @@ static void cusatis_moduli(const void *params, double *E_N, double *E_T)
     *E_T = p->alpha * p->E0;
 }
 
+/* The rule of models/README.md: the named set gives every value, then each key given
+ * explicitly (E0 and α of the mechanics table included) overrides it, so that a default
+ * of a key table never silently replaces a value of the chosen set. */
+static int cusatis_params_from(void *par, const lasr_param_reader *r, const char **key)
+{
+    lasr_facet_cusatis_params *p = par;
+    if (lasr_facet_cusatis_params_init(p, r->text(r->src, "material.parameter_set")) != 0) {
+        *key = "material.parameter_set";
+        return 1;
+    }
+    static const char *const shared[] = {"material.E0_MPa", "material.alpha"};
+    for (int k = 0; k < 2; k++)
+        if (r->is_set(r->src, shared[k]))
+            lasr_facet_cusatis_set_num(p, shared[k], r->num(r->src, shared[k]));
+    for (const lasr_key_def *k = lasr_keys_facet_cusatis2011; k->key; k++) {
+        if (!r->is_set(r->src, k->key) || strcmp(k->key, "material.parameter_set") == 0)
+            continue;
+        int bad = k->type == LASR_T_DOUBLE ? lasr_facet_cusatis_set_num(p, k->key, r->num(r->src, k->key))
+                                           : lasr_facet_cusatis_set_choice(p, k->key, r->text(r->src, k->key));
+        if (bad)
+            return -1;
+    }
+    return 0;
+}
+
+static int cusatis_check(const void *par, const char **key, char *msg, size_t len)
+{
+    if (lasr_facet_cusatis_params_check(par, msg, (int)len) == 0)
+        return 0;
+    *key = "material.parameter_set";
+    return 1;
+}
+
+static void cusatis_crack_opening(const void *par, int64_t n, const double *eps_N, const double *eps_M,
+                                  const double *eps_L, const double *sig_N, const double *sig_M,
+                                  const double *sig_L, const double *length, double *w_N, double *w_M,
+                                  double *w_L, double *w_mag)
+{
+    for (int64_t f = 0; f < n; f++) {
+        double w[3];
+        w_mag[f] = lasr_facet_cusatis_crack_opening(par, eps_N[f], eps_M[f], eps_L[f], sig_N[f], sig_M[f],
+                                                    sig_L[f], length[f], w);
+        if (w_N)
+            w_N[f] = w[0];
+        if (w_M)
+            w_M[f] = w[1];
+        if (w_L)
+            w_L[f] = w[2];
+    }
+}
+
+static void cusatis_history_outputs(const void *par, int64_t n, const double *hist, int64_t hs,
+                                    const double *length, double *w_N, double *w_M, double *w_L,
+                                    double *w_mag, double *dissipated)
+{
+    lasr_facet_cusatis_outputs(par, n, hist, hs, length, w_N, w_M, w_L, w_mag, dissipated);
+}
+
 const lasr_facet_law_ops lasr_facet_law_cusatis2011 = {
     .name = "cusatis2011",
+    .doc = "LDPM facets of Cusatis, Pelessone & Mencarelli 2011: tension-shear fracture, pore "
+           "collapse and densification, friction",
     .n_hist = LASR_CUSATIS_NHIST,
+    .keys = lasr_keys_facet_cusatis2011,
+    .params_size = sizeof(lasr_facet_cusatis_params),
+    .params_from = cusatis_params_from,
+    .check = cusatis_check,
     .eval = cusatis_eval,
     .init_history = cusatis_init_history,
     .elastic_moduli = cusatis_moduli,
+    .crack_opening = cusatis_crack_opening,
+    .history_outputs = cusatis_history_outputs,
 };

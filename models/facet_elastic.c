@@ -5,6 +5,7 @@
  * (ASR gel pressure).  Batched over facets, no history, allocation-free. */
 #include "facet_elastic.h"
 #include <stddef.h>
+#include <stdio.h>
 
 static int elastic_eval(const void *params, const lasr_facet_batch *b)
 {
@@ -41,9 +42,34 @@ static void elastic_moduli(const void *params, double *E_N, double *E_T)
     *E_T = p->alpha * p->E0;
 }
 
+static int elastic_params_from(void *par, const lasr_param_reader *r, const char **key)
+{
+    (void)key;
+    lasr_facet_elastic_params *p = par;
+    p->E0 = r->num(r->src, "material.E0_MPa");
+    p->alpha = r->num(r->src, "material.alpha");
+    return 0;
+}
+
+static int elastic_check(const void *par, const char **key, char *msg, size_t len)
+{
+    const lasr_facet_elastic_params *p = par;
+    if (!(p->E0 > 0.0)) {
+        *key = "material.E0_MPa";
+        snprintf(msg, len, "the elastic law needs E0 > 0 (got %g)", p->E0);
+        return 1;
+    }
+    return 0;
+}
+
 const lasr_facet_law_ops lasr_facet_law_elastic = {
     .name = "elastic",
+    .doc = "linear elastic facets: sigma_N = E0 (eps_N - eps0_N), sigma_T = alpha E0 eps_T (no history)",
     .n_hist = 0,
+    .keys = NULL,
+    .params_size = sizeof(lasr_facet_elastic_params),
+    .params_from = elastic_params_from,
+    .check = elastic_check,
     .eval = elastic_eval,
     .init_history = NULL,
     .elastic_moduli = elastic_moduli,

@@ -1,11 +1,11 @@
 # Unconfined compression of a small concrete cube with the LDPM cracking law (Cusatis 2011,
 # parameter set part2): sliding (frictionless) platens push the top face (z+) toward the
-# bottom one under displacement control, to the peak and until the load has fallen to 80 %
-# of it (or 0.5 % strain).  series.csv: the load-displacement curve; summary.json:
-# test.peak_load_N, test.strength_MPa (compressive strength), test.E_MPa (initial modulus,
-# uniaxial stress).  The small cube loses equilibrium at lateral splitting while the load
-# still rises: the test then ends at that limit point (test.end_reason: instability,
-# test.accept_instability).  About 6 s of CPU.
+# bottom one under displacement control, through the peak and down the softening branch
+# until the load has fallen to half of it (test.stop_fraction; or 0.5 % strain), on the
+# default pseudo-dynamic equilibrium path (README "Equilibrium with the cracking law").
+# series.csv: the load-displacement curve; summary.json: test.peak_load_N,
+# test.strength_MPa (compressive strength), test.E_MPa (initial modulus, uniaxial stress),
+# test.end_reason (softened).  Run time: BENCHMARKS.md "Pseudo-dynamic equilibrium".
 physics:
   mechanics: ldpm
   chemistry: false

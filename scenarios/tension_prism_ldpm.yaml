@@ -3,7 +3,8 @@
 # (z+) away from the bottom one under displacement control, through the peak and the
 # softening branch until the load has fallen to half of the peak.  series.csv: the
 # load-displacement curve; summary.json: test.peak_load_N, test.strength_MPa,
-# test.E_apparent_MPa (initial modulus with glued platens).  About 5 s of CPU.
+# test.E_apparent_MPa (initial modulus with glued platens).  Run time: BENCHMARKS.md
+# "Pseudo-dynamic equilibrium".
 physics:
   mechanics: ldpm
   chemistry: false

@@ -31,6 +31,14 @@ void lasr_env_at(const lasr_env *env, double t_days, lasr_asr_env *out);
 /* The first breakpoint strictly after t (days), or INFINITY. */
 double lasr_env_next_break(const lasr_env *env, double t_days);
 
+/* ---- the scene's kinetics model (src/chem/keys_chem.c) ------------------------------ */
+
+/* The parameters of `model` from the scenario's keys, checked (a failed check is
+ * LASR_ERR_INPUT naming the key).  *out (malloc'd, the caller frees) may be NULL to check
+ * only.  The model itself is lasr_asr_model_find(lasr_scn_str(s, "asr.model")). */
+int lasr_asr_scene_params(lasr_ctx *ctx, const struct lasr_scenario *s, const lasr_asr_ops *model,
+                          void **out);
+
 /* ---- integrator ------------------------------------------------------------------ */
 
 typedef enum {
@@ -79,6 +87,9 @@ const double *lasr_chem_state(const lasr_chem *c);
 /* Per-aggregate reaction degree, imbibed water (kg) and ΔD (mm) at the current time;
  * any output may be NULL. */
 void lasr_chem_observe(const lasr_chem *c, double *alpha, double *M_kg, double *dD_mm);
+/* The same plus the gel mass (kg); outputs the model does not compute are 0. */
+void lasr_chem_observe_all(const lasr_chem *c, double *alpha, double *M_kg, double *dD_mm,
+                           double *gel_kg);
 /* Statistics accumulated over all restarts. */
 void lasr_chem_get_stats(const lasr_chem *c, lasr_chem_stats *st);
 /* Restart BDF (order 1, CVodeReInit) from the current state and time.  Used at

@@ -39,6 +39,9 @@ int lasr_scn_is_set(const lasr_scenario *s, const char *key);
 /* Where the value came from: "file.yaml:12:5", "--set a.b=3" or "default". */
 const char *lasr_scn_origin(const lasr_scenario *s, const char *key);
 
+/* The scenario as the value source of a model's params_from (borrowed; valid while s is). */
+lasr_param_reader lasr_scn_reader(const lasr_scenario *s);
+
 /* Report an input error about `key` with its origin prefixed and return LASR_ERR_INPUT:
  *   "scen.yaml:4:12: mesostructure.d_min_mm: must not exceed d_max_mm (12)". */
 int lasr_scn_key_error(lasr_ctx *ctx, const lasr_scenario *s, const char *key,

@@ -2,7 +2,8 @@
  *
  * Every key is declared exactly once in a lasr_key_def table.  The same table drives
  * YAML parsing, range checks, `--set KEY=VALUE` overrides, `lasr describe` and the
- * provenance written to HDF5.  Module tables are listed in src/scenario/registry.c.
+ * provenance written to HDF5.  Module tables are listed in src/scenario/registry.c, model
+ * tables come from the models registry (models/registry.c).
  *
  * Value syntax (YAML scalar text, also used for defaults and --set):
  *   DOUBLE/INT  a number;                 BOOL    true|false
@@ -79,7 +80,19 @@ double lasr_history_break(const lasr_history *h, int i);
 /* Smallest and largest value the history takes (for range checks). */
 void lasr_history_range(const lasr_history *h, double *vmin, double *vmax);
 
-/* All registered tables, terminated by {NULL, NULL, NULL}. */
+/* Read access to key values for a model's params_from: a model knows the names and units of
+ * its keys (its table), not where the values come from (a scenario, a calibration point).
+ * Values are in the key's unit; text gives ENUM and STRING values and "true"/"false" for
+ * BOOL; is_set tells whether a key without a default was given. */
+typedef struct lasr_param_reader {
+    const void *src;
+    double (*num)(const void *src, const char *key);       /* DOUBLE, INT */
+    const char *(*text)(const void *src, const char *key); /* ENUM, BOOL, STRING */
+    int (*is_set)(const void *src, const char *key);
+} lasr_param_reader;
+
+/* All registered tables, terminated by {NULL, NULL, NULL}: the module tables, then the key
+ * table of every model of the models registry (models/registry.c). */
 const lasr_key_table *lasr_schema_tables(void);
 /* Look a key up across all tables; NULL if unknown. */
 const lasr_key_def *lasr_schema_find(const char *key);

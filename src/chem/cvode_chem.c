@@ -174,7 +174,45 @@ static SUNLinearSolver_ID bs_getid(SUNLinearSolver S)
     return SUNLINEARSOLVER_CUSTOM;
 }
 
-/* Replace every block of A = I − γJ by its inverse. */
+/* In-place inverse of one b × b row-major block by Gauss–Jordan elimination with partial
+ * pivoting (b ≤ LASR_ASR_MAX_STATE); 1 if singular. */
+static int invert_block(double *a, int b)
+{
+    double m[LASR_ASR_MAX_STATE][2 * LASR_ASR_MAX_STATE];
+    for (int r = 0; r < b; r++)
+        for (int c = 0; c < 2 * b; c++)
+            m[r][c] = c < b ? a[r * b + c] : (c - b == r ? 1.0 : 0.0);
+    for (int k = 0; k < b; k++) {
+        int p = k;
+        for (int r = k + 1; r < b; r++)
+            if (fabs(m[r][k]) > fabs(m[p][k]))
+                p = r;
+        if (!(fabs(m[p][k]) > 0.0) || !isfinite(m[p][k]))
+            return 1;
+        for (int c = 0; c < 2 * b; c++) {
+            double t = m[k][c];
+            m[k][c] = m[p][c];
+            m[p][c] = t;
+        }
+        double inv = 1.0 / m[k][k];
+        for (int c = 0; c < 2 * b; c++)
+            m[k][c] *= inv;
+        for (int r = 0; r < b; r++) {
+            if (r == k || m[r][k] == 0.0)
+                continue;
+            double f = m[r][k];
+            for (int c = 0; c < 2 * b; c++)
+                m[r][c] -= f * m[k][c];
+        }
+    }
+    for (int r = 0; r < b; r++)
+        for (int c = 0; c < b; c++)
+            a[r * b + c] = m[r][b + c];
+    return 0;
+}
+
+/* Replace every block of A = I − γJ by its inverse: closed forms for 1 × 1 and 2 × 2 (the
+ * common models), Gauss–Jordan above. */
 static int bs_setup(SUNLinearSolver S, SUNMatrix A)
 {
     (void)S;
@@ -189,6 +227,13 @@ static int bs_setup(SUNLinearSolver S, SUNMatrix A)
                 bad = 1;
             d[i] = 1.0 / d[i];
         }
+        return bad ? SUNLS_PACKAGE_FAIL_REC : 0;
+    }
+    const int bsz = BM(A)->b;
+    if (bsz > 2) {
+#pragma omp parallel for num_threads(nt) schedule(static) reduction(| : bad) if (nt > 1 && n > PAR_MIN)
+        for (int64_t i = 0; i < n; i++)
+            bad |= invert_block(d + (int64_t)bsz * bsz * i, bsz);
         return bad ? SUNLS_PACKAGE_FAIL_REC : 0;
     }
 #pragma omp parallel for num_threads(nt) schedule(static) reduction(| : bad) if (nt > 1 && n > PAR_MIN)
@@ -219,6 +264,21 @@ static int bs_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector bvec, r
 #pragma omp parallel for num_threads(nt) schedule(static) if (nt > 1 && n > PAR_MIN)
         for (int64_t i = 0; i < n; i++)
             xv[i] = d[i] * b[i];
+        return 0;
+    }
+    const int bsz = BM(A)->b;
+    if (bsz > 2) {
+#pragma omp parallel for num_threads(nt) schedule(static) if (nt > 1 && n > PAR_MIN)
+        for (int64_t i = 0; i < n; i++) {
+            const double *a = d + (int64_t)bsz * bsz * i, *bi = b + (int64_t)bsz * i;
+            double *xi = xv + (int64_t)bsz * i;
+            for (int r = 0; r < bsz; r++) {
+                double acc = 0.0;
+                for (int c = 0; c < bsz; c++)
+                    acc += a[r * bsz + c] * bi[c];
+                xi[r] = acc;
+            }
+        }
         return 0;
     }
 #pragma omp parallel for num_threads(nt) schedule(static) if (nt > 1 && n > PAR_MIN)
@@ -670,6 +730,17 @@ static int ewt_cb(N_Vector y, N_Vector ewt, void *user)
 
 /* ---- CVODE callbacks ------------------------------------------------------------- */
 
+/* The model statuses of the kernel slices are reduced by min over the codes 0 (ok),
+ * −1 (recoverable) and −2 (fatal), so that the worst slice decides. */
+static int st_worse(int worst, int st)
+{
+    int code = st < 0 ? -2 : st > 0 ? -1 : 0;
+    return code < worst ? code : worst;
+}
+
+/* CVODE's convention: 0 ok, > 0 recoverable (retry with a smaller step), < 0 fatal. */
+static int cv_status(int worst) { return worst == -2 ? -1 : worst == -1 ? 1 : 0; }
+
 /* dy/dτ = 2τ f(τ², y), by slices of KERNEL_CHUNK aggregates: the factor 2τ is applied
  * while the slice is still in cache, and the slices are the unit of the threads (the
  * model is per aggregate, so slicing does not change a single bit). */
@@ -682,17 +753,18 @@ static int rhs_cb(realtype tau, N_Vector y, N_Vector ydot, void *user)
     const double *yv = N_VGetArrayPointer(y);
     double *yd = N_VGetArrayPointer(ydot), f = 2.0 * tau;
     int64_t nch = (c->n + KERNEL_CHUNK - 1) / KERNEL_CHUNK;
-    int b = c->b, na = c->cfg.ops->n_aux, nt = c->threads;
+    int b = c->b, na = c->cfg.ops->n_aux, nt = c->threads, worst = 0;
     (void)nt;
-#pragma omp parallel for num_threads(nt) schedule(static) if (nt > 1 && nch > 1)
+#pragma omp parallel for num_threads(nt) schedule(static) reduction(min : worst) if (nt > 1 && nch > 1)
     for (int64_t k = 0; k < nch; k++) {
         int64_t i0 = k * KERNEL_CHUNK, m = c->n - i0 < KERNEL_CHUNK ? c->n - i0 : KERNEL_CHUNK;
         double *ydk = yd + i0 * b;
-        c->cfg.ops->rhs(c->cfg.par, &e, m, c->aux + i0 * na, yv + i0 * b, ydk);
+        int st = c->cfg.ops->rhs(c->cfg.par, &e, m, c->aux + i0 * na, yv + i0 * b, ydk);
+        worst = st_worse(worst, st);
         for (int64_t i = 0; i < m * b; i++)
             ydk[i] *= f;
     }
-    return 0;
+    return cv_status(worst);
 }
 
 static int jac_block_cb(realtype tau, N_Vector y, N_Vector fy, SUNMatrix J, void *user,
@@ -705,17 +777,18 @@ static int jac_block_cb(realtype tau, N_Vector y, N_Vector fy, SUNMatrix J, void
     const double *yv = N_VGetArrayPointer(y);
     double *d = BM(J)->data, f = 2.0 * tau;
     int64_t nch = (c->n + KERNEL_CHUNK - 1) / KERNEL_CHUNK;
-    int b = c->b, bb = b * b, na = c->cfg.ops->n_aux, nt = c->threads;
+    int b = c->b, bb = b * b, na = c->cfg.ops->n_aux, nt = c->threads, worst = 0;
     (void)nt;
-#pragma omp parallel for num_threads(nt) schedule(static) if (nt > 1 && nch > 1)
+#pragma omp parallel for num_threads(nt) schedule(static) reduction(min : worst) if (nt > 1 && nch > 1)
     for (int64_t k = 0; k < nch; k++) {
         int64_t i0 = k * KERNEL_CHUNK, m = c->n - i0 < KERNEL_CHUNK ? c->n - i0 : KERNEL_CHUNK;
         double *dk = d + i0 * bb;
-        c->cfg.ops->jac(c->cfg.par, &e, m, c->aux + i0 * na, yv + i0 * b, dk);
+        int st = c->cfg.ops->jac(c->cfg.par, &e, m, c->aux + i0 * na, yv + i0 * b, dk);
+        worst = st_worse(worst, st);
         for (int64_t i = 0; i < m * bb; i++)
             dk[i] *= f;
     }
-    return 0;
+    return cv_status(worst);
 }
 
 static int jac_klu_cb(realtype tau, N_Vector y, N_Vector fy, SUNMatrix J, void *user,
@@ -726,7 +799,9 @@ static int jac_klu_cb(realtype tau, N_Vector y, N_Vector fy, SUNMatrix J, void *
     lasr_asr_env e;
     lasr_env_at(c->env, tau * tau, &e);
     int b = c->b, bb = b * b;
-    c->cfg.ops->jac(c->cfg.par, &e, c->n, c->aux, N_VGetArrayPointer(y), c->blk);
+    int st = c->cfg.ops->jac(c->cfg.par, &e, c->n, c->aux, N_VGetArrayPointer(y), c->blk);
+    if (st != 0)
+        return cv_status(st_worse(0, st));
     /* CSC of the full blocks: column j = b i + col holds rows b i .. b i + b − 1. */
     sunindextype *ptr = SUNSparseMatrix_IndexPointers(J), *row = SUNSparseMatrix_IndexValues(J);
     double *val = SUNSparseMatrix_Data(J);
@@ -777,6 +852,13 @@ int lasr_chem_create(lasr_ctx *ctx, const lasr_chem_config *cfg, const lasr_env 
     c->env = env;
     c->n = n;
     c->b = cfg->ops->n_state(cfg->par);
+    if (c->b < 1 || c->b > LASR_ASR_MAX_STATE) {
+        int b = c->b;
+        free(c);
+        return lasr_error(ctx, LASR_ERR_INTERNAL,
+                          "chemistry: model %s has %d states per aggregate; the block solver takes 1 to %d",
+                          cfg->ops->name, b, LASR_ASR_MAX_STATE);
+    }
     c->threads = cfg->threads > 1 ? cfg->threads : 1;
 #ifndef LASR_HAVE_NVECOPENMP
     if (c->threads > 1) {
@@ -1029,10 +1111,16 @@ int64_t lasr_chem_n(const lasr_chem *c) { return c->n; }
 int lasr_chem_n_state(const lasr_chem *c) { return c->b; }
 const double *lasr_chem_state(const lasr_chem *c) { return N_VGetArrayPointer(c->y); }
 
-void lasr_chem_observe(const lasr_chem *c, double *alpha, double *M_kg, double *dD_mm)
+void lasr_chem_observe_all(const lasr_chem *c, double *alpha, double *M_kg, double *dD_mm,
+                           double *gel_kg)
 {
     lasr_asr_env e;
     lasr_env_at(c->env, c->t, &e);
     c->cfg.ops->observe(c->cfg.par, &e, c->n, c->D, c->aux, N_VGetArrayPointer(c->y), alpha, M_kg,
-                        dD_mm);
+                        dD_mm, gel_kg);
+}
+
+void lasr_chem_observe(const lasr_chem *c, double *alpha, double *M_kg, double *dD_mm)
+{
+    lasr_chem_observe_all(c, alpha, M_kg, dD_mm, NULL);
 }

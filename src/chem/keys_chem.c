@@ -1,7 +1,12 @@
 /* keys_chem.c — scenario keys of the environment, the alkali content and CVODE, and the
- * cross-key checks of the chemistry: temperature given in °C or in K but not both, the
- * alkali threshold below the saturation. */
+ * cross-key checks of the chemistry: temperature given in °C or in K but not both, a known
+ * asr.model without keys of another model, and that model's own parameter checks. */
+#include "lasr/chem.h"
+#include "lasr/models.h"
 #include "lasr/scenario.h"
+
+#include <stdlib.h>
+#include <string.h>
 
 const lasr_key_def lasr_keys_chem[] = {
     {"environment.temperature_C", LASR_T_HISTORY, "38", -50, 150, 0, "degC", NULL,
@@ -10,6 +15,9 @@ const lasr_key_def lasr_keys_chem[] = {
      "temperature in kelvin, instead of temperature_C (same forms; give one of the two)"},
     {"environment.relative_humidity", LASR_T_HISTORY, "1", 0, 1, 0, "-", NULL,
      "relative humidity 0-1: a constant, a table [[t_days, h], ...] or a sinusoid map"},
+    {"asr.model", LASR_T_STRING, "alnaggar2013", 0, 0, 0, "", NULL,
+     "ASR kinetics model by name from the models registry (lasr describe lists them and "
+     "their keys)"},
     {"asr.alkali_kg_m3", LASR_T_DOUBLE, "5.25", 0, 100, 0, "kg/m3", NULL,
      "alkali content, Na2O-equivalent per m3 of concrete"},
     {"solver.cvode_rtol", LASR_T_DOUBLE, "1e-6", 1e-14, 1e-1, 0, "-", NULL,
@@ -48,10 +56,46 @@ int lasr_validate_chem(lasr_ctx *ctx, const lasr_scenario *s)
                                   "give the temperature once: temperature_C (set at %s) or "
                                   "temperature_K, not both",
                                   lasr_scn_origin(s, "environment.temperature_C"));
-    double c0 = lasr_scn_num(s, "asr.alkali_threshold_kg_m3");
-    double c1 = lasr_scn_num(s, "asr.alkali_saturation_kg_m3");
-    if (!(c1 > c0))
-        return lasr_scn_key_error(ctx, s, "asr.alkali_saturation_kg_m3",
-                                  "must exceed asr.alkali_threshold_kg_m3 = %g (got %g)", c0, c1);
+    const char *name = lasr_scn_str(s, "asr.model");
+    const lasr_asr_ops *model = lasr_asr_model_find(name);
+    if (!model) {
+        char names[256] = "";
+        for (const lasr_asr_ops *const *m = lasr_asr_models(); *m; m++)
+            strncat(strncat(names, " ", sizeof names - strlen(names) - 1), (*m)->name,
+                    sizeof names - strlen(names) - 1);
+        return lasr_scn_key_error(ctx, s, "asr.model", "unknown ASR model '%s' (known:%s)", name, names);
+    }
+    /* a key of another model, given explicitly, would be silently ignored */
+    for (const lasr_asr_ops *const *m = lasr_asr_models(); *m; m++)
+        if (*m != model)
+            for (const lasr_key_def *k = (*m)->keys; k && k->key; k++)
+                if (lasr_scn_is_set(s, k->key))
+                    return lasr_scn_key_error(ctx, s, k->key, "belongs to asr.model %s; this scene uses %s",
+                                              (*m)->name, model->name);
+    return lasr_asr_scene_params(ctx, s, model, NULL);
+}
+
+int lasr_asr_scene_params(lasr_ctx *ctx, const lasr_scenario *s, const lasr_asr_ops *model, void **out)
+{
+    if (out)
+        *out = NULL;
+    void *par = calloc(1, model->params_size ? model->params_size : 1);
+    if (!par)
+        return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory for the ASR model parameters");
+    lasr_param_reader r = lasr_scn_reader(s);
+    if (model->params_from(par, &r) != 0) {
+        free(par);
+        return lasr_error(ctx, LASR_ERR_INTERNAL, "asr model %s: a key is not mapped", model->name);
+    }
+    const char *key = "asr.model";
+    char msg[512] = "";
+    if (model->check(par, &key, msg, sizeof msg) != 0) {
+        free(par);
+        return lasr_scn_key_error(ctx, s, key, "%s", msg);
+    }
+    if (out)
+        *out = par;
+    else
+        free(par);
     return LASR_OK;
 }

@@ -46,9 +46,10 @@ static atomic_llong first_ns = 0; /* arrival of the pending request (CLOCK_MONOT
  * while result.h5 is republished): a stop at once and a new start remove them. */
 const char *const lasr_output_tmp_names[] = {
     "summary.json.tmp", "result.h5.tmp", "result.h5.pub", "checkpoint.h5.tmp", "result.xdmf.tmp",
-    "result_facets.xdmf.tmp", "series.gp.tmp", "mesh.h5.tmp", "mesh.xdmf.tmp", "mesh_particles.xdmf.tmp",
-    "mesh_facets.xdmf.tmp", "study.gp.tmp", "sweep.csv.tmp", "arrhenius.csv.tmp", NULL};
-#define N_TMP 14
+    "result_facets.xdmf.tmp", "result_particles.xdmf.tmp", "series.gp.tmp", "mesh.h5.tmp",
+    "mesh.xdmf.tmp", "mesh_particles.xdmf.tmp", "mesh_facets.xdmf.tmp", "study.gp.tmp",
+    "sweep.csv.tmp", "arrhenius.csv.tmp", NULL};
+#define N_TMP (sizeof lasr_output_tmp_names / sizeof lasr_output_tmp_names[0] - 1)
 #define PATH_MAX_LEN 4200
 
 /* The registered output folder, prepared for the handler. */
@@ -79,7 +80,7 @@ static void stop_at_once(int sig)
                     rename(summary_tmp, summary_path);
             }
         }
-        for (int i = 0; i < N_TMP; i++)
+        for (size_t i = 0; i < N_TMP; i++)
             unlink(tmp_paths[i]);
     }
     struct sigaction dfl;
@@ -106,7 +107,7 @@ static void on_signal(int sig)
 void lasr_interrupt_set_outdir(const char *dir)
 {
     atomic_store(&outdir_set, 0);
-    for (int i = 0; i < N_TMP; i++)
+    for (size_t i = 0; i < N_TMP; i++)
         snprintf(tmp_paths[i], sizeof tmp_paths[i], "%s/%s", dir, lasr_output_tmp_names[i]);
     snprintf(summary_path, sizeof summary_path, "%s/summary.json", dir);
     snprintf(summary_tmp, sizeof summary_tmp, "%s/summary.json.tmp", dir);

@@ -4,27 +4,29 @@
  * series, plot and final.* keys are written as at a normal end up to that row.
  *
  * Aggregate sizes come from the sieve curve (lasr_sieve_sample with the mix keys and the
- * specimen volume); every aggregate carries the state of models/asr_alnaggar2013.c and
- * one CVODE instance integrates them all (src/chem/cvode_chem.c), stopping at every
- * output time and table breakpoint.  Series columns:
- *   reaction_degree      aggregate-volume-weighted mean of α = 1 − ζ³
- *   imbibed_water_kg_m3  Σ M_i per m³ of specimen (concrete)
- *   gel_kg_m3            Σ M_g (seed Eq. 4) per m³ of concrete
+ * specimen volume); every aggregate carries the state of the scene's kinetics model
+ * (asr.model from the models registry, models/registry.c) and one CVODE instance integrates
+ * them all (src/chem/cvode_chem.c), stopping at every output time and table breakpoint.
+ * Series columns:
+ *   reaction_degree      aggregate-volume-weighted mean of the model's reaction degree
+ *   imbibed_water_kg_m3  Σ M_i per m³ of specimen (concrete), if the model computes M_i
+ *   gel_kg_m3            Σ M_g per m³ of concrete, if the model computes M_g
  *   mean_dD_over_D       aggregate-volume-weighted mean of ΔD/D
  *   eps_free_est         an ESTIMATE of the free linear expansion without mechanics:
- *       eps ≈ Σ D_i³ ε_i / Σ D_i³,  ε_i = ⟨ΔD_i − δ_c⟩₊ / ℓ_i,  ℓ_i = D_i v_a0^(−1/3),
- *     i.e. the facet rule ε_N⁰ = ⟨ΔD_1/2 + ΔD_2/2 − δ_c⟩₊/ℓ for a facet between two
- *     aggregates of the same state, with the centre spacing ℓ_i of an aggregate whose
- *     LDPM cell holds it at the simulated volume fraction v_a0 (cell volume = particle
- *     volume / v_a0), volume-weighted because a cell's facet area × ℓ scales with its
- *     volume.  Under a uniform facet eigenstrain the free lattice strains by that
- *     eigenstrain, so this is the lattice's free strain without cracking; the coupled
- *     mechanics computes the real one.
+ *       eps ≈ Σ D_i³ ε_i / Σ D_i³,  ε_i = ε⁰(D_i, ΔD_i, D_i, ΔD_i, ℓ_i),  ℓ_i = D_i v_a0^(−1/3),
+ *     i.e. the model's facet rule ε⁰ for a facet between two aggregates of the same state
+ *     (alnaggar2013: ⟨ΔD_1/2 + ΔD_2/2 − δ_c⟩₊/ℓ), with the centre spacing ℓ_i of an
+ *     aggregate whose LDPM cell holds it at the simulated volume fraction v_a0 (cell
+ *     volume = particle volume / v_a0), volume-weighted because a cell's facet area × ℓ
+ *     scales with its volume.  Under a uniform facet eigenstrain the free lattice strains
+ *     by that eigenstrain, so this is the lattice's free strain without cracking; the
+ *     coupled mechanics computes the real one.
  */
 #include "run_chem.h"
 
 #include "lasr/geom.h"
 #include "lasr/interrupt.h"
+#include "lasr/models.h"
 #include "lasr/plot.h"
 
 #include <gsl/gsl_rng.h>
@@ -33,29 +35,14 @@
 #include <stdlib.h>
 #include <string.h>
 
-static int read_params(lasr_ctx *ctx, const lasr_scenario *s, lasr_asr_alnaggar_params *p)
-{
-    lasr_asr_alnaggar_defaults(p);
-    for (const lasr_key_def *k = lasr_keys_asr_alnaggar2013; k->key; k++) {
-        int rc;
-        if (k->type == LASR_T_DOUBLE)
-            rc = lasr_asr_alnaggar_set_num(p, k->key, lasr_scn_num(s, k->key));
-        else if (k->type == LASR_T_BOOL)
-            rc = lasr_asr_alnaggar_set_choice(p, k->key, lasr_scn_bool(s, k->key) ? "true" : "false");
-        else
-            rc = lasr_asr_alnaggar_set_choice(p, k->key, lasr_scn_str(s, k->key));
-        if (rc != 0)
-            return lasr_error(ctx, LASR_ERR_INTERNAL, "asr model: key %s not mapped", k->key);
-    }
-    p->c_a = lasr_scn_num(s, "asr.alkali_kg_m3");
-    return LASR_OK;
-}
-
 int lasr_chem_scene_setup(lasr_ctx *ctx, const lasr_scenario *s, lasr_timings *t,
                           lasr_chem_scene *sc)
 {
     memset(sc, 0, sizeof *sc);
-    int rc = read_params(ctx, s, &sc->par);
+    sc->model = lasr_asr_model_find(lasr_scn_str(s, "asr.model"));
+    if (!sc->model)
+        return lasr_scn_key_error(ctx, s, "asr.model", "unknown ASR model '%s'", lasr_scn_str(s, "asr.model"));
+    int rc = lasr_asr_scene_params(ctx, s, sc->model, &sc->par);
     if (rc)
         return rc;
     int in_K = lasr_scn_is_set(s, "environment.temperature_K");
@@ -63,15 +50,17 @@ int lasr_chem_scene_setup(lasr_ctx *ctx, const lasr_scenario *s, lasr_timings *t
                                                       : "environment.temperature_C");
     rc = lasr_env_create(ctx, T, in_K ? 0.0 : 273.15,
                          lasr_scn_history(s, "environment.relative_humidity"), &sc->env);
-    if (rc)
+    if (rc) {
+        lasr_chem_scene_free(sc);
         return rc;
+    }
     sc->t_end = lasr_scn_num(s, "time.end_days");
     sc->dt_out = lasr_scn_num(s, "time.output_interval_days");
     double rtol = lasr_scn_num(s, "solver.cvode_rtol");
     int interp = strcmp(lasr_scn_str(s, "solver.cvode_output"), "interpolate") == 0;
     sc->cfg = (lasr_chem_config){
-        .ops = &lasr_asr_alnaggar2013_ops,
-        .par = &sc->par,
+        .ops = sc->model,
+        .par = sc->par,
         .rtol = rtol,
         .atol = rtol * lasr_scn_num(s, "solver.cvode_atol_ratio"),
         .max_step_days = lasr_scn_is_set(s, "solver.cvode_max_step_days")
@@ -96,7 +85,7 @@ int lasr_chem_scene_setup(lasr_ctx *ctx, const lasr_scenario *s, lasr_timings *t
         lasr_chem_scene_free(sc);
         return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory for the random generator");
     }
-    gsl_rng_set(rng, (unsigned long)g.seed);
+    gsl_rng_set(rng, lasr_seed_derive(g.seed, LASR_STREAM_SIEVE));
     rc = lasr_sieve_sample(ctx, &g.mix, sc->volume_mm3, rng, &sc->D, &sc->n);
     gsl_rng_free(rng);
     lasr_timings_add(t, "sieve", lasr_wtime() - t0);
@@ -111,6 +100,8 @@ int lasr_chem_scene_setup(lasr_ctx *ctx, const lasr_scenario *s, lasr_timings *t
 void lasr_chem_scene_free(lasr_chem_scene *sc)
 {
     lasr_env_destroy(&sc->env);
+    free(sc->par);
+    sc->par = NULL;
     free(sc->D);
     sc->D = NULL;
     sc->n = 0;
@@ -121,22 +112,29 @@ int64_t lasr_chem_scene_n_rows(const lasr_chem_scene *sc)
     return 1 + (int64_t)ceil(sc->t_end / sc->dt_out - 1e-9);
 }
 
-static void make_row(const lasr_chem_scene *sc, const lasr_chem *c, double *alpha, double *M,
-                     double *dD, double *row)
+int lasr_chem_scene_shows(const lasr_chem_scene *sc, int k)
 {
-    lasr_chem_observe(c, alpha, M, dD);
-    const lasr_asr_alnaggar_params *p = &sc->par;
+    if (k == LASR_CHEM_COL_WATER)
+        return (sc->model->observables & LASR_ASR_OBS_WATER) != 0;
+    if (k == LASR_CHEM_COL_GEL)
+        return (sc->model->observables & LASR_ASR_OBS_GEL) != 0;
+    return 1;
+}
+
+static void make_row(const lasr_chem_scene *sc, const lasr_chem *c, double *alpha, double *M,
+                     double *dD, double *gel, double *row)
+{
+    lasr_chem_observe_all(c, alpha, M, dD, gel);
     double ell_over_D = pow(sc->v_a0, -1.0 / 3.0);
-    double kappa = lasr_asr_kappa_a(p->c_a, p->c_a0, p->c_a1);
     double W = 0.0, sa = 0.0, sM = 0.0, sg = 0.0, sdd = 0.0, se = 0.0;
     for (int64_t i = 0; i < sc->n; i++) {
         double d = sc->D[i], w = d * d * d;
         W += w;
         sa += w * alpha[i];
         sM += M[i];
-        sg += w * alpha[i];
+        sg += gel[i];
         sdd += w * dD[i] / d;
-        se += w * lasr_asr_facet_eigenstrain(dD[i], dD[i], p->delta_c, d * ell_over_D);
+        se += w * sc->model->facet_eigenstrain(sc->par, d, dD[i], d, dD[i], d * ell_over_D);
     }
     double t = lasr_chem_time(c);
     lasr_asr_env e;
@@ -147,8 +145,7 @@ static void make_row(const lasr_chem_scene *sc, const lasr_chem *c, double *alph
     row[LASR_CHEM_COL_RH] = e.h;
     row[LASR_CHEM_COL_ALPHA] = sa / W;
     row[LASR_CHEM_COL_WATER] = sM / vol_m3;
-    /* Σ κ_a (π/6) D³ α c_s m_g/m_s with D³ in mm³ → m³ */
-    row[LASR_CHEM_COL_GEL] = kappa * (M_PI / 6.0) * sg * 1e-9 * p->c_s * LASR_ASR_GEL_SILICA_RATIO / vol_m3;
+    row[LASR_CHEM_COL_GEL] = sg / vol_m3;
     row[LASR_CHEM_COL_DD] = sdd / W;
     row[LASR_CHEM_COL_EPS] = se / W;
 }
@@ -161,7 +158,7 @@ int lasr_chem_scene_integrate(lasr_ctx *ctx, const lasr_chem_scene *sc, lasr_csv
     memset(st, 0, sizeof *st);
     double t_wall0 = lasr_wtime();
     lasr_chem *c = NULL;
-    double *buf = malloc(3 * (size_t)sc->n * sizeof(double));
+    double *buf = malloc(4 * (size_t)sc->n * sizeof(double));
     if (!buf)
         return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory for %lld aggregates", (long long)sc->n);
     int rc = lasr_chem_create(ctx, &sc->cfg, sc->env, sc->n, sc->D, &c);
@@ -175,11 +172,16 @@ int lasr_chem_scene_integrate(lasr_ctx *ctx, const lasr_chem_scene *sc, lasr_csv
                 break;
         }
         double row[LASR_CHEM_N_COLS + 1];
-        make_row(sc, c, buf, buf + sc->n, buf + 2 * sc->n, row);
+        make_row(sc, c, buf, buf + sc->n, buf + 2 * sc->n, buf + 3 * sc->n, row);
         row[LASR_CHEM_N_COLS] = lasr_wtime() - t_wall0;
         if (rows)
             memcpy(rows + k * LASR_CHEM_N_COLS, row, LASR_CHEM_N_COLS * sizeof(double));
-        if (csv && (rc = lasr_csv_row(ctx, csv, row)) != LASR_OK)
+        double shown[LASR_CHEM_N_COLS + 1];
+        int n_shown = 0;
+        for (int col = 0; col <= LASR_CHEM_N_COLS; col++)
+            if (lasr_chem_scene_shows(sc, col))
+                shown[n_shown++] = row[col];
+        if (csv && (rc = lasr_csv_row(ctx, csv, shown)) != LASR_OK)
             break;
         *n_done = k + 1;
         lasr_progress_update(p, row[LASR_CHEM_COL_T], sc->t_end, st->nst);
@@ -213,7 +215,12 @@ int lasr_run_chemistry(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
     char path[4096];
     snprintf(path, sizeof path, "%s/series.csv", outdir);
     lasr_csv *csv = NULL;
-    rc = lasr_csv_open(ctx, path, LASR_CHEM_N_COLS + 1, series_cols, &csv);
+    const char *cols[LASR_CHEM_N_COLS + 1];
+    int n_cols = 0;
+    for (int col = 0; col <= LASR_CHEM_N_COLS; col++)
+        if (lasr_chem_scene_shows(&sc, col))
+            cols[n_cols++] = series_cols[col];
+    rc = lasr_csv_open(ctx, path, n_cols, cols, &csv);
     int64_t n_rows = lasr_chem_scene_n_rows(&sc), n_done = 0;
     double *rows = rc ? NULL : malloc((size_t)(n_rows * LASR_CHEM_N_COLS) * sizeof(double));
     if (!rc && !rows)
@@ -241,7 +248,8 @@ int lasr_run_chemistry(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
         const double *last = rows + (n_done - 1) * LASR_CHEM_N_COLS;
         lasr_summary_num(sum, "final.t_days", last[LASR_CHEM_COL_T]);
         lasr_summary_num(sum, "final.reaction_degree", last[LASR_CHEM_COL_ALPHA]);
-        lasr_summary_num(sum, "final.imbibed_water_kg_m3", last[LASR_CHEM_COL_WATER]);
+        if (lasr_chem_scene_shows(&sc, LASR_CHEM_COL_WATER))
+            lasr_summary_num(sum, "final.imbibed_water_kg_m3", last[LASR_CHEM_COL_WATER]);
         lasr_summary_num(sum, "final.mean_dD_over_D", last[LASR_CHEM_COL_DD]);
         lasr_summary_num(sum, "final.eps_free_est", last[LASR_CHEM_COL_EPS]);
     }

@@ -4,13 +4,13 @@
 #ifndef LASR_RUN_CHEM_H
 #define LASR_RUN_CHEM_H
 
-#include "asr_alnaggar2013.h"
 #include "lasr/chem.h"
 #include "lasr/csv.h"
 #include "lasr/run.h"
 
 typedef struct lasr_chem_scene {
-    lasr_asr_alnaggar_params par;
+    const lasr_asr_ops *model; /* asr.model from the models registry */
+    void *par;                 /* its parameters (owned) */
     lasr_env *env;
     lasr_chem_config cfg;
     int64_t n;
@@ -20,7 +20,8 @@ typedef struct lasr_chem_scene {
     double t_end, dt_out; /* days */
 } lasr_chem_scene;
 
-/* Columns of a chemistry series row (series.csv without wall_s). */
+/* Columns of a chemistry series row (series.csv without wall_s); water and gel are shown
+ * only for a model that computes them (lasr_chem_scene_shows). */
 enum {
     LASR_CHEM_COL_T, LASR_CHEM_COL_TC, LASR_CHEM_COL_RH, LASR_CHEM_COL_ALPHA,
     LASR_CHEM_COL_WATER, LASR_CHEM_COL_GEL, LASR_CHEM_COL_DD, LASR_CHEM_COL_EPS,
@@ -32,6 +33,8 @@ int lasr_chem_scene_setup(lasr_ctx *ctx, const lasr_scenario *s, lasr_timings *t
 void lasr_chem_scene_free(lasr_chem_scene *sc);
 /* Number of output rows (t = 0, every dt_out, and t_end). */
 int64_t lasr_chem_scene_n_rows(const lasr_chem_scene *sc);
+/* 1 if series.csv carries column k (LASR_CHEM_COL_*, or LASR_CHEM_N_COLS for wall_s). */
+int lasr_chem_scene_shows(const lasr_chem_scene *sc, int k);
 /* Integrate with sc->cfg.  rows (n_rows × LASR_CHEM_N_COLS, may be NULL) receives the
  * series; csv (may be NULL) gets each row plus wall_s as it is computed; stats and
  * the number of rows completed are returned even on failure. */

@@ -99,6 +99,7 @@ typedef struct coupled {
     double rtol;            /* solver.newton_rtol (for the failure message) */
     int stall_iter;         /* solver.newton_stall_iterations, applied while the increment can still be cut */
     double *w_mag;          /* [n_facets] crack opening magnitude (ldpm only) */
+    double *w_scratch;      /* [4 n_facets] mechanical strain and opening components (ldpm only) */
     lasr_newton *nt;
     lasr_bc *bc;
     double *q, *q_last;     /* [ndof] current and last converged DOFs */
@@ -145,7 +146,9 @@ static void coupled_free(coupled *c)
     free(c->water);
     free(c->buf);
     free(c->w_mag);
+    free(c->w_scratch);
     free(c->rows);
+    lasr_scene_law_free(&c->law);
 }
 
 /* Chemistry on the mesh's aggregates: the scene's parameters and environment, with the
@@ -286,7 +289,8 @@ static int setup_mechanics(lasr_ctx *ctx, const lasr_scenario *s, coupled *c)
     if ((rc = lasr_scene_law_init(ctx, s, &c->law)))
         return rc;
     c->crack_w = lasr_scn_num(s, "output.crack_opening_mm");
-    if (c->law.inelastic && !(c->w_mag = calloc((size_t)m->n_facets + 1, sizeof(double))))
+    if (c->law.inelastic && (!(c->w_mag = calloc((size_t)m->n_facets + 1, sizeof(double))) ||
+                             !(c->w_scratch = malloc((4 * (size_t)m->n_facets + 1) * sizeof(double)))))
         return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
     lasr_newton_opts o;
     lasr_scene_newton_opts(s, &o);
@@ -294,7 +298,10 @@ static int setup_mechanics(lasr_ctx *ctx, const lasr_scenario *s, coupled *c)
     c->dynamic = o.equilibrium != LASR_EQ_STATIC;
     c->qs_tol = lasr_scn_num(s, "solver.quasi_static_tol");
     for (int k = 0; k < N_COLS; k++)
-        c->show[k] = k == C_CRACK ? c->law.inelastic : k == C_KE || k == C_RES ? c->dynamic : 1;
+        c->show[k] = k == C_CRACK ? c->law.inelastic
+                     : k == C_KE || k == C_RES ? c->dynamic
+                     : k == C_WATER ? (c->sc.model->observables & LASR_ASR_OBS_WATER) != 0
+                                    : 1;
     c->stall_iter = o.stall_iter;
     /* the pseudo-dynamic paths cross snap-throughs by inertia: no viscous fallback */
     c->eta = c->law.inelastic && o.equilibrium == LASR_EQ_STATIC ? lasr_scn_num(s, "solver.viscous_time_days") : 0.0;
@@ -354,10 +361,12 @@ static double update_eigenstrain(coupled *c)
         c->alpha[i] = alpha[k];
         c->water[i] = M[k];
     }
-    double delta_c = c->sc.par.delta_c, dmax = 0.0, w = 0.0, dw = 0.0;
+    const lasr_asr_ops *model = c->sc.model;
+    double dmax = 0.0, w = 0.0, dw = 0.0;
     for (int64_t f = 0; f < m->n_facets; f++) {
         int64_t i = m->facet_node[2 * f], j = m->facet_node[2 * f + 1];
-        c->eps0[f] = c->imposed + lasr_asr_facet_eigenstrain(c->dD[i], c->dD[j], delta_c, m->facet_length[f]);
+        c->eps0[f] = c->imposed + model->facet_eigenstrain(c->sc.par, m->d[i], c->dD[i], m->d[j], c->dD[j],
+                                                           m->facet_length[f]);
         dmax = fmax(dmax, fabs(c->eps0[f] - c->eps0_last[f]));
         const double al = m->facet_area[f] * m->facet_length[f];
         w += al;
@@ -521,17 +530,21 @@ static double crack_fraction(coupled *c)
                  *eL = lasr_newton_strain(c->nt, 2);
     const double *sN = lasr_newton_traction(c->nt, 0), *sM = lasr_newton_traction(c->nt, 1),
                  *sL = lasr_newton_traction(c->nt, 2);
+    const int64_t nf = m->n_facets;
+    /* the mechanical normal strain ε_N − ε⁰_N, then w_N and |w_T| in the same scratch */
+    double *emN = c->w_scratch, *wN = c->w_scratch + nf, *wM = c->w_scratch + 2 * nf, *wL = c->w_scratch + 3 * nf;
+    for (int64_t f = 0; f < nf; f++)
+        emN[f] = eN[f] - c->eps0[f];
+    c->law.law.ops->crack_opening(c->law.law.params, nf, emN, eM, eL, sN, sM, sL, m->facet_length, wN, wM, wL,
+                                  c->w_mag);
     int64_t n = 0;
-    for (int64_t f = 0; f < m->n_facets; f++) {
-        double w[3];
-        c->w_mag[f] = lasr_facet_cusatis_crack_opening(&c->law.cusatis, eN[f] - c->eps0[f], eM[f], eL[f], sN[f],
-                                                       sM[f], sL[f], m->facet_length[f], w);
+    for (int64_t f = 0; f < nf; f++) {
         /* compaction (w_N < 0 with no shear slip) is not a crack */
-        if (w[0] <= 0.0 && hypot(w[1], w[2]) <= c->crack_w)
+        if (wN[f] <= 0.0 && hypot(wM[f], wL[f]) <= c->crack_w)
             c->w_mag[f] = 0.0;
         n += c->w_mag[f] > c->crack_w;
     }
-    return (double)n / (double)m->n_facets;
+    return (double)n / (double)nf;
 }
 
 /* One series row (N_COLS values) to series.csv: the shown columns only (interface.md:

@@ -49,7 +49,6 @@
  */
 #include "run_mech_test.h"
 
-#include "facet_cusatis2011.h"
 #include "scene_law.h"
 #include "lasr/checkpoint.h"
 #include "lasr/csv.h"
@@ -137,13 +136,10 @@ static int load_initial_state(lasr_ctx *ctx, const lasr_scenario *s, const lasr_
                                 "this scene: %lld, %lld): give the same specimen and mesostructure keys",
                                 path, (long long)cp->n_particles, (long long)cp->n_facets,
                                 (long long)m->n_particles, (long long)m->n_facets);
-    else if (cp->n_hist != LASR_CUSATIS_NHIST || !cp->history)
+    else if (cp->n_hist != lasr_newton_n_hist(nt) || !cp->history)
         rc = lasr_scn_key_error(ctx, s, "initial_state.from_run",
                                 "%s comes from a run with another facet law (%d history values per "
                                 "facet): use physics.mechanics: ldpm there too", path, cp->n_hist);
-    if (rc == LASR_OK && lasr_newton_n_hist(nt) != cp->n_hist)
-        rc = lasr_error(ctx, LASR_ERR_INTERNAL, "test: the law keeps %d history values per facet, the checkpoint %d",
-                        lasr_newton_n_hist(nt), cp->n_hist);
     if (rc == LASR_OK) {
         lasr_newton_set_history(nt, cp->history);
         /* the state is at rest under its eigenstrain: no pseudo-dynamic ramp from zero */
@@ -205,8 +201,8 @@ static double cracked_fraction(const lasr_scene_law *law, const lasr_mesh *m, co
                                double *w)
 {
     const int64_t nf = m->n_facets;
-    lasr_facet_cusatis_outputs(&law->cusatis, nf, hist, nf, m->facet_length, w, w + nf, w + 2 * nf, w + 3 * nf,
-                               NULL);
+    law->law.ops->history_outputs(law->law.params, nf, hist, nf, m->facet_length, w, w + nf, w + 2 * nf,
+                                  w + 3 * nf, NULL);
     int64_t n = 0;
     for (int64_t f = 0; f < nf; f++) {
         if (w[f] <= 0.0 && hypot(w[nf + f], w[2 * nf + f]) <= w_c)
@@ -288,8 +284,10 @@ int lasr_run_mech_test(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
     int rc = read_cfg(ctx, s, &c);
     if (rc || (rc = lasr_scene_law_init(ctx, s, &law)))
         return rc;
-    if (!law.inelastic)
-        return lasr_scn_key_error(ctx, s, "physics.mechanics", "the test runner needs the ldpm law");
+    if (!law.inelastic || !law.law.ops->history_outputs) {
+        lasr_scene_law_free(&law);
+        return lasr_scn_key_error(ctx, s, "physics.mechanics", "the test runner needs a cracking law (ldpm)");
+    }
     const double t_start = lasr_wtime();
     lasr_mesh *m = NULL;
     lasr_mech *me = NULL;
@@ -464,7 +462,7 @@ int lasr_run_mech_test(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
     lasr_summary_num(sum, "test.height_mm", H);
     lasr_summary_int(sum, "test.steps", step);
     lasr_summary_int(sum, "test.cuts", cuts_total);
-    lasr_summary_int(sum, "test.history_bytes", (int64_t)(2 * LASR_CUSATIS_NHIST) * nf * (int64_t)sizeof(double));
+    lasr_summary_int(sum, "test.history_bytes", (int64_t)(2 * law.law.ops->n_hist) * nf * (int64_t)sizeof(double));
     lasr_summary_num(sum, "final.cracked_facet_fraction", row[C_CRACK]);
 stats:;
     const lasr_newton_stats *ns = lasr_newton_get_stats(nt);

@@ -1,10 +1,14 @@
 /* keys_mech.c — scenario keys of the material, the loading, the supports and the
  * mechanics solvers (Newton driver and sparse linear solver). */
+#include "lasr/models.h"
 #include "lasr/scenario.h"
 #include "lasr/schema.h"
 #include <string.h>
 
 const lasr_key_def lasr_keys_mech[] = {
+    {"material.law", LASR_T_STRING, "auto", 0, 0, 0, "", NULL,
+     "facet law by name from the models registry (lasr describe lists them): auto = elastic "
+     "for physics.mechanics: elastic, cusatis2011 for ldpm"},
     {"material.E0_MPa", LASR_T_DOUBLE, "43748", 0, 1e6, LASR_KEY_MIN_EXCLUSIVE, "MPa", NULL,
      "facet normal modulus E0 (Cusatis 2011 Part II default)"},
     {"material.alpha", LASR_T_DOUBLE, "0.25", 0, 1, 0, "-", NULL,
@@ -91,6 +95,20 @@ const lasr_key_def lasr_keys_mech[] = {
  * calls it as well). */
 int lasr_validate_mech(lasr_ctx *ctx, const lasr_scenario *s)
 {
+    const char *law = lasr_scn_str(s, "material.law");
+    if (strcmp(law, "auto") != 0) {
+        const lasr_facet_law_ops *ops = lasr_facet_law_find(law);
+        if (!ops) {
+            char names[256] = "";
+            for (const lasr_facet_law_ops *const *l = lasr_facet_laws(); *l; l++)
+                strncat(strncat(names, " ", sizeof names - strlen(names) - 1), (*l)->name,
+                        sizeof names - strlen(names) - 1);
+            return lasr_scn_key_error(ctx, s, "material.law", "unknown facet law '%s' (known: auto%s)", law, names);
+        }
+        if (ops->n_hist > 0 && strcmp(lasr_scn_str(s, "physics.mechanics"), "elastic") == 0)
+            return lasr_scn_key_error(ctx, s, "material.law",
+                                      "%s keeps facet history: it needs physics.mechanics: ldpm", law);
+    }
     const double strain = lasr_scn_num(s, "loading.axial_strain");
     if (strain != 0 && strcmp(lasr_scn_str(s, "boundary.platens"), "none") == 0)
         return lasr_scn_key_error(ctx, s, "loading.axial_strain",

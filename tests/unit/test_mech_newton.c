@@ -46,7 +46,8 @@ static void cubic_moduli(const void *pp, double *EN, double *ET)
     *EN = p->E0;
     *ET = p->alpha * p->E0;
 }
-static const lasr_facet_law_ops cubic_ops = {"cubic-test", 0, cubic_eval, NULL, cubic_moduli};
+static const lasr_facet_law_ops cubic_ops = {
+    .name = "cubic-test", .n_hist = 0, .eval = cubic_eval, .init_history = NULL, .elastic_moduli = cubic_moduli};
 
 static void rigid_detection(lasr_ctx *ctx, const lasr_mesh *m, const lasr_mech *me)
 {
