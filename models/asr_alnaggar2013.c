@@ -8,8 +8,7 @@
  *      keeps running past 1 with the same smooth rate, and α(min(s, 1)) is C¹ at s = 1
  *      (dα/ds → 0 there).  Capping the rate instead (ds/dt = 0 for s ≥ 1) leaves the BDF
  *      equation of an aggregate crossing s = 1 without a solution, Newton oscillates
- *      between both sides: on chem_ctp_38C that variant took 8716 steps with 6084
- *      convergence failures.
+ *      between both sides (models/README.md "Numerics worth knowing").
  *      G = a_z0 κ_z w_e (mm²/day) at T0, a(T) = exp(E_az/R (1/T0 − 1/T)), w(h) = g(h) if
  *      asr.humidity_on_front else 1.  The front ζ = 2z/D follows in closed form from the
  *      exact invariant (1 − ζ)²(1 + 2ζ) = s: ζ(s) = 1/2 + cos((arccos(2s − 1) − 2π)/3).
@@ -49,8 +48,8 @@
  *   C_i0 = 0.005 mm²/day with δ = 1 mm (imbibition time 200 d: the rounded S), E_ci/R = 5400 K,
  *   K_i0 = 13 kg per m³ of D³ (ultimate ΔD/D ≈ 0.62 % at κ_a = 0.75), E_ai/R = 0,
  *   η = 0, c_a0 = 3 and c_a1 = 6 kg/m³, δ_c = 0.015 mm, g(h) threshold at h0 = 0.8, p = 1.
- * Fitted by hand on a grid of `lasr run chem_ctp_38C --set ...` runs; they give
- * eps_free_est = 0 up to ~95 d, 0.081 % at 182 d, 0.184 % at 365 d, 0.242 % at 728 d.
+ * Fitted by hand on a grid of `lasr run chem_ctp_38C --set ...` runs; what they give is
+ * in models/README.md.
  */
 #include "asr_alnaggar2013.h"
 

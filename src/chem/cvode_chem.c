@@ -21,7 +21,7 @@
  * Independent variable τ = √t (days^½): every aggregate starts with an infinite
  * reaction rate (α ∝ √t, the parabolic law), so in t the imbibed water grows like t^{3/2}
  * with unbounded second derivative and BDF needs a geometric ladder of tiny steps from
- * t = 0 (88 of 354 steps of chem_ctp_38C fell in the first week).  In τ the solution is
+ * t = 0 (models/README.md "Numerics worth knowing").  In τ the solution is
  * analytic at the start (s = cτ², α a power series in τ): dy/dτ = 2τ f(τ², y), Jacobian
  * 2τ J.  Output and break times are exact in t (τ = √t is only the integration variable);
  * the maximum step in t is imposed as CVodeSetMaxStep(√(t_b + Δt_max) − √t_b) at the end

@@ -1,8 +1,8 @@
 /* cholmod.c — CHOLMOD backend of the linear-solver layer (SuiteSparse CHOLMOD 3.0).
  *
  * Supernodal Cholesky A = L Lᵀ (Chen, Davis, Hager & Rajamanickam 2008) with dense
- * BLAS-3 kernels on the supernodes (OpenBLAS on this machine; toolchain.md: the
- * reference BLAS is ≈ 10× slower).  cholmod_l_* = 64-bit indices, the caller's CSC
+ * BLAS-3 kernels on the supernodes (OpenBLAS; toolchain.md: the reference BLAS is much
+ * slower).  cholmod_l_* = 64-bit indices, the caller's CSC
  * arrays are wrapped, not copied: the both-triangles matrix is viewed with
  * stype = −1, so CHOLMOD reads its lower triangle only and ignores the rest.
  * Life cycle: cholmod_l_analyze once per pattern (ordering + supernodal symbolic

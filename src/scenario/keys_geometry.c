@@ -4,10 +4,10 @@
  *
  * Count estimate (before anything is allocated): aggregates N_a = v_a0 V / (π/6 ⟨d³⟩)
  * with ⟨d³⟩ the closed-form mean cube of the sieve (the count the sieve will draw), and
- * boundary nodes N_b = A / (s d0)² on the surface A at spacing s·d0.  A mesh takes
- * about 20 kB per particle (measured: 20 164 particles, 384 MB peak in `lasr mesh`),
- * so LASR_MAX_PARTICLES = 2·10⁶ (≈ 40 GB) is beyond any machine the project targets;
- * a scenario that asks for more is refused instead of failing deep in an allocation. */
+ * boundary nodes N_b = A / (s d0)² on the surface A at spacing s·d0.  A mesh takes some
+ * tens of kB per particle (BENCHMARKS.md "Mesh generation"), so LASR_MAX_PARTICLES = 2·10⁶
+ * is beyond any machine the project targets; a scenario that asks for more is refused
+ * instead of failing deep in an allocation. */
 #include "lasr/scenario.h"
 #include "lasr/geom.h"
 #include <math.h>
