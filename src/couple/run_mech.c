@@ -201,11 +201,7 @@ int lasr_run_mechanics(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
     lasr_timings_add(t, "assembly", ns->t_assembly);
     lasr_timings_add(t, "factorization", ls->t_analyze + ls->t_factor);
     lasr_timings_add(t, "solve", ns->t_solve);
-    lasr_summary_int(sum, "stats.newton_iterations", ns->iterations);
-    lasr_summary_int(sum, "stats.factorizations", ns->factorizations);
-    lasr_summary_int(sum, "stats.solves", ns->solves);
-    lasr_summary_str(sum, "stats.linear_solver", lasr_newton_linear_solver(nt));
-    lasr_summary_num(sum, "stats.max_residual", ns->max_residual);
+    lasr_scene_newton_stats(ctx, sum, nt, lasr_scn_num(s, "solver.quasi_static_tol"));
     if (rc)
         goto done;
     lasr_newton_commit(nt);
