@@ -288,4 +288,30 @@ void lasr_newton_set_dynamic_state(lasr_newton *nt, const double *vel, const dou
  * state, sets it here. */
 void lasr_newton_set_committed_eigenstrain(lasr_newton *nt, const double *eps0);
 
+/* ---------------------------------------------------------------- specimen restraints */
+
+/* Passive lateral restraint of a cylinder (axis x = y = R) by a steel ring of thickness t
+ * (mm) and Young's modulus E_s (MPa): radial springs on the mantle nodes (bc_ring.c).
+ * LASR_ERR_INPUT if the mesh has no mantle nodes. */
+int lasr_bc_ring(lasr_ctx *ctx, lasr_bc *bc, const lasr_mesh *m, double t, double E_s);
+
+/* A rigid frictionless top platen under the sustained axial stress σ (bc_platen.c). */
+typedef struct lasr_rigid_platen {
+    double F;     /* target reaction of the top face, −σA (N) */
+    double k0;    /* first secant slope 0.6 E0 A / H (N/mm) */
+    int64_t node; /* a top-face particle: its u_z is the platen's displacement U */
+} lasr_rigid_platen;
+/* Fill *pl for stress sigma (MPa, > 0 compresses) and the facet modulus E0 (MPa), and
+ * prescribe u_z = 0 on the top face (sliding) in bc. */
+int lasr_bc_rigid_platen(lasr_ctx *ctx, lasr_bc *bc, const lasr_mesh *m, double sigma, double E0,
+                         lasr_rigid_platen *pl);
+/* Equilibrium under eigenstrains eps0_N with the platen's reaction at pl->F within tol (N):
+ * secant iterations on the platen displacement, starting from U, each a lasr_newton_solve
+ * started from q (the caller's start point, then the last iterate), which returns the last
+ * solution.  Returns an equilibrium's error status; *out is NOT_CONVERGED if an
+ * equilibrium or the secant iterations did not converge. */
+int lasr_rigid_platen_solve(lasr_ctx *ctx, const lasr_rigid_platen *pl, lasr_newton *nt, lasr_bc *bc,
+                            const lasr_mesh *m, const double *eps0_N, double U, double tol, double *q,
+                            lasr_newton_outcome *out);
+
 #endif

@@ -1,12 +1,11 @@
-/* run_coupled.c — the staggered chemo-mechanical ASR loop (asr.md §7), `lasr run` for
- * scenes with physics.mechanics: elastic and physics.chemistry: true.
+/* run_coupled.c — the staggered chemo-mechanical ASR loop (asr.md §7) and its step
+ * control: `lasr run` for scenes with physics.chemistry: true and physics.mechanics:
+ * elastic or ldpm.
  *
  * Per slow-time step [t_n, t_n+1]:
  *   1. CVODE advances every aggregate's clock and imbibed water (chem module), stopping
  *      exactly at history breakpoints and output times;
- *   2. ΔD per aggregate (seed Eq. 6) becomes the facet eigenstrain
- *      ε_N⁰ = ⟨ΔD_i/2 + ΔD_j/2 − δ_c⟩₊ / ℓ  (+ loading.imposed_eigenstrain), ΔD = 0 on
- *      boundary nodes;
+ *   2. ΔD per aggregate (seed Eq. 6) becomes the facet eigenstrain (coupled_eigenstrain.c);
  *   3. quasi-static equilibrium from the last converged state (Newton over the facet law;
  *      a failure is retried by continuation: the eigenstrain increment is applied in
  *      sub-increments, halved after a failure and doubled after a success, the converged
@@ -16,57 +15,47 @@
  *   4. at output times: a series row and the fields.
  * Step size: Δt_{n+1} = Δt_n · clamp(0.9 tol/max_f |Δε_N⁰|, 1/2, 2), divided further by
  * the number of sub-increments the equilibrium needed, within [dt_min, dt_max], and
- * shortened to land exactly on output times.  CVODE cannot step
- * back, so the step is never rejected for its eigenstrain increment; the controller acts
- * on the next step, and the mechanics sub-increments absorb a hard step.
+ * shortened to land exactly on output times.  CVODE cannot step back, so the step is never
+ * rejected for its eigenstrain increment; the controller acts on the next step, and the
+ * mechanics sub-increments absorb a hard step.
  * Expansion is measured as in the laboratory (lasr_mech_specimen_strain: relative
  * displacement of end and side faces) relative to the loaded state at t = 0, so the
  * instantaneous elastic strain of a sustained load is not counted as ASR expansion.
- * Loads: free (only the six rigid-body modes removed), a sustained axial compressive
+ * Loads: free (only the six rigid-body modes removed); a sustained axial compressive
  * stress on a sliding support of the bottom face, applied to the top face either as a
  * pressure (nodal forces by tributary area) or by a rigid frictionless platen
- * (loading.axial_platen): every top node gets the same u_z = U, and U solves
- * g(U) = R(U) + σA = 0, R the top face's reaction Σ f_int,z, by secant iterations of
- * whole equilibria started from k = 0.6 E0 A / H (the lattice's macroscopic modulus is
- * 0.6–0.65 E0, BENCHMARKS.md), |g| ≤ 1e-6 σA; and passive
- * lateral restraint of a cylinder by a steel ring (radial springs on the mantle, add_ring).
+ * (loading.axial_platen; bc_platen.c), whose secant iterations start from the state's own
+ * platen displacement plus the free expansion of the increment; and passive lateral
+ * restraint of a cylinder by a steel ring (bc_ring.c).
  * Facet law: elastic, or (physics.mechanics: ldpm) the Cusatis 2011 law with fracture,
  * pore collapse and friction; then series.csv has cracked_facet_fraction (facets whose
  * crack opening exceeds output.crack_opening_mm) and result.h5 the crack opening.
  * Mechanics feeds nothing back into the chemistry in this model (Alnaggar et al. 2013
  * as implemented here): the gel swells the same whatever the confinement.
  *
- * Checkpoints (issue 8; checkpoint.h).  Every checkpoint.every_steps coupling steps is a
- * synchronisation point: CVODE restarts its BDF history there (lasr_chem_reinit) and, for
- * the cracking law, the Newton driver drops its kept factorization (lasr_newton_forget:
- * it is of a tangent at an earlier state; the elastic law's kept factorization is of its
- * constant stiffness, which a restarted run's first factorization reproduces bit for
- * bit, so it is kept and the elastic run pays no extra factorization), so that the state
- * saved there (DOFs, eigenstrains, facet history, CVODE state and counters, step size,
- * output counters, series rows) determines everything after it.  A run restarted from a
- * checkpoint (lasr_run_coupled_restart: lasr_chem_set_state, lasr_newton_set_history)
- * therefore takes bit-identically the steps the uninterrupted run takes.  The points are
- * counted in steps, never in wall time, so the trajectory does not depend on timing; the
- * file is written at a point once checkpoint.every_minutes of wall time have passed since
- * the last one, and always at the end of a finished run (final) and after a stop on
- * SIGINT/SIGTERM.  A stop between synchronisation points saves the current step and the
- * restart resets there: its later rows then agree with the uninterrupted run to the
- * solver tolerances, not bitwise.  Before each checkpoint result.h5 is published
- * complete (couple_output.c), so result.h5 always holds at least the checkpoint's steps.
+ * Checkpoints (issue 8; checkpoint.h, coupled_checkpoint.c).  Every checkpoint.every_steps
+ * coupling steps is a synchronisation point: CVODE restarts its BDF history there
+ * (lasr_chem_reinit) and, for the cracking law, the Newton driver drops its kept
+ * factorization (lasr_newton_forget: it is of a tangent at an earlier state; the elastic
+ * law's kept factorization is of its constant stiffness, which a restarted run's first
+ * factorization reproduces bit for bit, so it is kept), so that the state saved there
+ * determines everything after it.  A run restarted from a checkpoint
+ * (lasr_run_coupled_restart) therefore takes bit-identically the steps the uninterrupted
+ * run takes.  The points are counted in steps, never in wall time, so the trajectory does
+ * not depend on timing; the file is written at a point once checkpoint.every_minutes of
+ * wall time have passed since the last one, and always at the end of a finished run
+ * (final) and after a stop on SIGINT/SIGTERM.  A stop between synchronisation points saves
+ * the current step and the restart resets there: its later rows then agree with the
+ * uninterrupted run to the solver tolerances, not bitwise.  Before each checkpoint
+ * result.h5 is published complete (couple_output.c), so result.h5 always holds at least
+ * the checkpoint's steps.
  */
 #include "lasr/run.h"
 
-#include "asr_alnaggar2013.h"
-#include "couple_output.h"
-#include "scene_law.h"
-#include "lasr/checkpoint.h"
+#include "coupled_impl.h"
 #include "lasr/chem.h"
-#include "lasr/csv.h"
-#include "lasr/geom.h"
 #include "lasr/interrupt.h"
-#include "lasr/mech.h"
 #include "lasr/plot.h"
-#include "run_chem.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -74,57 +63,11 @@
 #include <string.h>
 #include <unistd.h>
 
-/* Columns of series.csv: cracked_facet_fraction only with the cracking law (ldpm), the
- * quasi-static quality of the accepted state (kinetic over strain energy, static residual
- * over the force scale) only on a pseudo-dynamic equilibrium path; the rows and the
- * checkpoints always hold them all. */
-enum { C_T, C_TC, C_RH, C_ALPHA, C_WATER, C_EAX, C_ELAT, C_EVOL, C_CRACK, C_KE, C_RES, C_WALL, N_COLS };
-static const char *const cols_all[N_COLS] = {
+const char *const lasr_coupled_cols[N_COLS] = {
     "t_days", "T_C", "rh", "reaction_degree", "imbibed_water_kg_m3",
     "eps_axial", "eps_lateral", "eps_vol", "cracked_facet_fraction",
     "kinetic_energy_ratio", "static_residual_ratio", "wall_s",
 };
-
-typedef struct coupled {
-    lasr_mesh *mesh;
-    lasr_chem_scene sc;     /* model parameters, environment, aggregate sizes (from the mesh) */
-    lasr_chem *chem;
-    int64_t *agg;           /* [sc.n] particle index of aggregate k */
-    lasr_mech *me;
-    lasr_scene_law law;
-    int dynamic;            /* a pseudo-dynamic equilibrium path (solver.equilibrium) */
-    double qs_tol;          /* solver.quasi_static_tol */
-    unsigned char show[N_COLS]; /* the columns series.csv shows */
-    double crack_w;         /* output.crack_opening_mm: a facet opened wider is cracked */
-    double rtol;            /* solver.newton_rtol (for the failure message) */
-    int stall_iter;         /* solver.newton_stall_iterations, applied while the increment can still be cut */
-    double *w_mag;          /* [n_facets] crack opening magnitude (ldpm only) */
-    double *w_scratch;      /* [4 n_facets] mechanical strain and opening components (ldpm only) */
-    lasr_newton *nt;
-    lasr_bc *bc;
-    double *q, *q_last;     /* [ndof] current and last converged DOFs */
-    double *eps0, *eps0_last, *eps0_try; /* [n_facets] */
-    double *dD, *alpha, *water;          /* [n_particles] (0 at boundary nodes) */
-    double *buf;            /* [3 sc.n] chemistry observables */
-    double imposed;         /* loading.imposed_eigenstrain */
-    double sigma;           /* loading.axial_stress_MPa */
-    int rigid_platen;       /* loading.axial_platen resolved to rigid */
-    double platen_F;        /* target reaction of the top face, −σA (N) */
-    double free_strain_inc; /* Aℓ-weighted mean eigenstrain increment of the step: the platen's predictor */
-    double platen_k0;       /* first secant slope 0.6 E0 A / H (N/mm) */
-    int64_t platen_node;    /* a top-face particle: its u_z is the platen's U */
-    double eps_ref[3];      /* specimen strain of the loaded state at t = 0 */
-    double *rows;           /* [cap_rows × N_COLS] */
-    int n_rows, cap_rows;
-    int64_t steps, substeps;
-    double eta;                /* solver.viscous_time_days for the cracking law, else 0 */
-    int visc_first;            /* solver.viscous_retry first: viscous before any cut, not only at the floor */
-    double *eps0_ref;          /* [n_facets] eigenstrain of the last committed sub-state */
-    int64_t viscous_eq;        /* equilibria solved with the viscous stress */
-    double visc_max;           /* largest η_eff/Δt used */
-    int visc_sticky;           /* a step since the last synchronisation point needed the viscous stress */
-    double visc_force_max;     /* largest ‖viscous force‖ / force scale of those equilibria */
-} coupled;
 
 static void coupled_free(coupled *c)
 {
@@ -185,63 +128,11 @@ static int setup_chemistry(lasr_ctx *ctx, const lasr_scenario *s, lasr_timings *
     return lasr_chem_create(ctx, &c->sc.cfg, c->sc.env, n, c->sc.D, &c->chem);
 }
 
-/* Passive lateral restraint by a thin steel ring around a cylinder (Multon & Toutlemonde
- * 2006): hoop stress σ_θ = E_s u_r / R in a ring of thickness t gives the contact pressure
- * p = σ_θ t / R = (E_s t / R²) u_r, a radial foundation of stiffness E_s t / R² per unit
- * of mantle area.  Each mantle node gets a radial spring of that stiffness times its share
- * of the area 2πRH (the nodes of the two end circles half a share: the mantle rings are
- * evenly spaced, boundary.c). */
-static int add_ring(lasr_ctx *ctx, lasr_bc *bc, const lasr_mesh *m, double t, double Es)
-{
-    const double R = 0.5 * m->specimen.diameter, H = m->specimen.height;
-    double wsum = 0.0;
-    for (int64_t i = 0; i < m->n_particles; i++)
-        if (m->surface[i] & LASR_SURF_LATERAL)
-            wsum += (m->surface[i] & (LASR_SURF_ZMIN | LASR_SURF_ZMAX)) ? 0.5 : 1.0;
-    if (!(wsum > 0.0))
-        return lasr_error(ctx, LASR_ERR_INPUT, "loading.ring_thickness_mm: the mesh has no mantle nodes");
-    const double k_area = Es * t / (R * R), area = 2.0 * M_PI * R * H;
-    for (int64_t i = 0; i < m->n_particles; i++) {
-        if (!(m->surface[i] & LASR_SURF_LATERAL))
-            continue;
-        double w = (m->surface[i] & (LASR_SURF_ZMIN | LASR_SURF_ZMAX)) ? 0.5 : 1.0;
-        double n[3] = {m->x[3 * i] - R, m->x[3 * i + 1] - R, 0.0};
-        int rc = lasr_bc_add_spring(ctx, bc, i, n, k_area * area * w / wsum);
-        if (rc)
-            return rc;
-    }
-    return LASR_OK;
-}
-
-/* The rigid top platen: the face's tributary area (the same as the pressure load's, from a
- * scratch set of loads), the target reaction and the first secant slope; u_z = 0 until
- * the first equilibrium moves it. */
-static int setup_rigid_platen(lasr_ctx *ctx, const lasr_scenario *s, coupled *c, double sigma)
-{
-    const lasr_mesh *m = c->mesh;
-    lasr_bc *scratch = NULL;
-    double area = 0.0;
-    int rc = lasr_bc_create(ctx, lasr_mech_ndof(c->me), &scratch);
-    if (rc == LASR_OK)
-        rc = lasr_bc_pressure(ctx, scratch, m, LASR_SURF_ZMAX, sigma, &area);
-    lasr_bc_destroy(&scratch);
-    if (rc)
-        return rc;
-    double H = lasr_mech_specimen_height(m);
-    c->platen_F = -sigma * area;
-    c->platen_k0 = 0.6 * lasr_scn_num(s, "material.E0_MPa") * area / H;
-    c->platen_node = -1;
-    for (int64_t p = 0; p < m->n_particles && c->platen_node < 0; p++)
-        if (m->surface[p] & LASR_SURF_ZMAX)
-            c->platen_node = p;
-    return lasr_bc_platen(ctx, c->bc, m, LASR_SURF_ZMAX, LASR_PLATEN_SLIDING, 0.0);
-}
-
 /* One equilibrium under the eigenstrains eps0 from the state in c->q, which carry the
  * fraction frac of the coupling step's eigenstrain increment.  With the rigid platen:
- * secant iterations on the platen displacement U (banner), each a solve from the same
- * committed state; U starts from the state's own (q's top node) plus frac times the
- * step's free linear expansion times the height, so that nothing but q and the
+ * secant iterations on the platen displacement U (lasr_rigid_platen_solve), each a solve
+ * from the same committed state; U starts from the state's own (q's top node) plus frac
+ * times the step's free linear expansion times the height, so that nothing but q and the
  * eigenstrains carries it from step to step (and through a checkpoint). */
 static int solve_equilibrium(lasr_ctx *ctx, coupled *c, const double *eps0, double frac, lasr_newton_outcome *out)
 {
@@ -250,34 +141,11 @@ static int solve_equilibrium(lasr_ctx *ctx, coupled *c, const double *eps0, doub
     const lasr_mesh *m = c->mesh;
     /* the reaction is as accurate as the equilibria behind it: a pseudo-dynamic one stops at
      * solver.dynamic_rtol of the force scale */
-    const double tol = fmax(1e-6, c->dynamic ? 10.0 * c->rtol : 0.0) * fabs(c->platen_F);
+    const double tol = fmax(1e-6, c->dynamic ? 10.0 * c->rtol : 0.0) * fabs(c->platen.F);
     /* predictor: the platen follows the free expansion of this (sub-)increment, frac of the
      * step's; a platen held back would crush the specimen in the first attempt */
-    double U = c->q[6 * c->platen_node + 2] + frac * c->free_strain_inc * lasr_mech_specimen_height(m),
-           k = c->platen_k0;
-    double U_prev = 0.0, g_prev = 0.0;
-    for (int it = 0; it < 30; it++) {
-        int rc = lasr_bc_platen(ctx, c->bc, m, LASR_SURF_ZMAX, LASR_PLATEN_SLIDING, U);
-        if (rc == LASR_OK)
-            rc = lasr_newton_solve(ctx, c->nt, c->bc, eps0, c->q, out);
-        if (rc != LASR_OK || *out != LASR_NEWTON_CONVERGED)
-            return rc;
-        double g = lasr_mech_face_sum(m, lasr_newton_internal_force(c->nt), LASR_SURF_ZMAX, 2) - c->platen_F;
-        if (fabs(g) <= tol)
-            return LASR_OK;
-        /* the reaction falls (grows in compression) with U: a slope of the wrong sign or
-         * no slope means the secant is useless here; keep the last good one */
-        if (it > 0 && U != U_prev) {
-            double ks = (g - g_prev) / (U - U_prev);
-            if (ks > 0.0 && isfinite(ks))
-                k = ks;
-        }
-        U_prev = U;
-        g_prev = g;
-        U -= g / k;
-    }
-    *out = LASR_NEWTON_NOT_CONVERGED;
-    return LASR_OK;
+    double U = c->q[6 * c->platen.node + 2] + frac * c->free_strain_inc * lasr_mech_specimen_height(m);
+    return lasr_rigid_platen_solve(ctx, &c->platen, c->nt, c->bc, m, eps0, U, tol, c->q, out);
 }
 
 static int setup_mechanics(lasr_ctx *ctx, const lasr_scenario *s, coupled *c)
@@ -325,11 +193,12 @@ static int setup_mechanics(lasr_ctx *ctx, const lasr_scenario *s, coupled *c)
         if (!c->rigid_platen) {
             if ((rc = lasr_bc_pressure(ctx, c->bc, m, LASR_SURF_ZMAX, sigma, &area)))
                 return rc;
-        } else if ((rc = setup_rigid_platen(ctx, s, c, sigma)))
+        } else if ((rc = lasr_bc_rigid_platen(ctx, c->bc, m, sigma, lasr_scn_num(s, "material.E0_MPa"),
+                                              &c->platen)))
             return rc;
     }
     double ring_t = lasr_scn_num(s, "loading.ring_thickness_mm");
-    if (ring_t > 0.0 && (rc = add_ring(ctx, c->bc, m, ring_t, lasr_scn_num(s, "loading.ring_E_MPa"))))
+    if (ring_t > 0.0 && (rc = lasr_bc_ring(ctx, c->bc, m, ring_t, lasr_scn_num(s, "loading.ring_E_MPa"))))
         return rc;
     if ((rc = lasr_bc_remove_rigid_modes(ctx, c->bc, m, NULL)))
         return rc;
@@ -347,35 +216,6 @@ static int setup_mechanics(lasr_ctx *ctx, const lasr_scenario *s, coupled *c)
         return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory for %lld DOFs", (long long)ndof);
     c->imposed = lasr_scn_num(s, "loading.imposed_eigenstrain");
     return LASR_OK;
-}
-
-/* Facet eigenstrains from the chemistry's current ΔD; returns max |change| from eps0_last. */
-static double update_eigenstrain(coupled *c)
-{
-    const lasr_mesh *m = c->mesh;
-    double *alpha = c->buf, *M = c->buf + c->sc.n, *dD = c->buf + 2 * c->sc.n;
-    lasr_chem_observe(c->chem, alpha, M, dD);
-    for (int64_t k = 0; k < c->sc.n; k++) {
-        int64_t i = c->agg[k];
-        c->dD[i] = dD[k];
-        c->alpha[i] = alpha[k];
-        c->water[i] = M[k];
-    }
-    const lasr_asr_ops *model = c->sc.model;
-    double dmax = 0.0, w = 0.0, dw = 0.0;
-    for (int64_t f = 0; f < m->n_facets; f++) {
-        int64_t i = m->facet_node[2 * f], j = m->facet_node[2 * f + 1];
-        c->eps0[f] = c->imposed + model->facet_eigenstrain(c->sc.par, m->d[i], c->dD[i], m->d[j], c->dD[j],
-                                                           m->facet_length[f]);
-        dmax = fmax(dmax, fabs(c->eps0[f] - c->eps0_last[f]));
-        const double al = m->facet_area[f] * m->facet_length[f];
-        w += al;
-        dw += al * (c->eps0[f] - c->eps0_last[f]);
-    }
-    /* Σ Aℓ ε⁰ / Σ Aℓ: the free linear expansion of the increment (Σ_f Aℓ = 3V, ldpm.md §3;
-     * exact for a uniform eigenstrain) */
-    c->free_strain_inc = w > 0.0 ? dw / w : 0.0;
-    return dmax;
 }
 
 /* Equilibrium at eigenstrain c->eps0 from the last converged state, by continuation in the
@@ -549,7 +389,7 @@ static double crack_fraction(coupled *c)
 
 /* One series row (N_COLS values) to series.csv: the shown columns only (interface.md:
  * those the scene computes). */
-static int csv_row(lasr_ctx *ctx, const coupled *c, lasr_csv *csv, const double *row)
+int lasr_coupled_csv_row(lasr_ctx *ctx, const coupled *c, lasr_csv *csv, const double *row)
 {
     double shown[N_COLS];
     int n = 0;
@@ -559,8 +399,8 @@ static int csv_row(lasr_ctx *ctx, const coupled *c, lasr_csv *csv, const double 
     return lasr_csv_row(ctx, csv, shown);
 }
 
-/* Room for one more row in c->rows. */
-static int grow_rows(lasr_ctx *ctx, coupled *c, int need)
+/* Room for `need` rows in c->rows. */
+int lasr_coupled_grow_rows(lasr_ctx *ctx, coupled *c, int need)
 {
     if (need <= c->cap_rows)
         return LASR_OK;
@@ -590,7 +430,7 @@ static int add_row(lasr_ctx *ctx, coupled *c, lasr_csv *csv, double t, double wa
         sa += w * c->alpha[c->agg[k]];
         sM += c->water[c->agg[k]];
     }
-    if ((rc = grow_rows(ctx, c, c->n_rows + 1)))
+    if ((rc = lasr_coupled_grow_rows(ctx, c, c->n_rows + 1)))
         return rc;
     double *row = c->rows + (size_t)c->n_rows * N_COLS;
     row[C_T] = t;
@@ -607,7 +447,7 @@ static int add_row(lasr_ctx *ctx, coupled *c, lasr_csv *csv, double t, double wa
     row[C_RES] = ns->last_static_ratio;
     row[C_WALL] = wall;
     c->n_rows++;
-    return csv_row(ctx, c, csv, row);
+    return lasr_coupled_csv_row(ctx, c, csv, row);
 }
 
 static void fill_summary(lasr_ctx *ctx, coupled *c, lasr_summary *sum)
@@ -658,132 +498,6 @@ static void add_mech_timings(coupled *c, lasr_timings *t)
     lasr_timings_add(t, "residual", ns->t_residual);
 }
 
-/* The loop's step control, saved in checkpoints. */
-typedef struct loop_state {
-    double time, dt;
-    int64_t k_out, n_out;
-} loop_state;
-
-/* Everything a restart needs, into DIR/checkpoint.h5 (checkpoint.h). */
-static int write_checkpoint(lasr_ctx *ctx, const coupled *c, const lasr_scenario *s, const loop_state *ls,
-                            const lasr_couple_output *out, const char *outdir, int final)
-{
-    const lasr_mesh *m = c->mesh;
-    int n_hist = lasr_newton_n_hist(c->nt);
-    int nb = lasr_chem_n_state(c->chem);
-    lasr_checkpoint *cp = NULL;
-    int rc = lasr_checkpoint_alloc(ctx, m->n_particles, m->n_facets, n_hist, c->sc.n, nb, c->n_rows, N_COLS,
-                                   out->n_steps, &cp);
-    if (rc)
-        return rc;
-    cp->final = final;
-    cp->t_days = ls->time;
-    cp->scenario_yaml = lasr_scn_resolved_yaml(s);
-    cp->scenario_name = strdup(lasr_scn_name(s));
-    int bad = !cp->scenario_yaml || !cp->scenario_name;
-    for (int k = 0; k < N_COLS; k++)
-        bad |= !(cp->col_names[k] = strdup(cols_all[k]));
-    if (bad) {
-        lasr_checkpoint_destroy(&cp);
-        return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
-    }
-    cp->mesh_hash = lasr_checkpoint_mesh_hash(m);
-    memcpy(cp->q, c->q_last, (size_t)lasr_mech_ndof(c->me) * sizeof(double));
-    if (n_hist > 0)
-        memcpy(cp->history, lasr_newton_history(c->nt), (size_t)n_hist * (size_t)m->n_facets * sizeof(double));
-    memcpy(cp->eps0, c->eps0_last, (size_t)m->n_facets * sizeof(double));
-    memcpy(cp->eps_ref, c->eps_ref, sizeof c->eps_ref);
-    cp->newton_stats = *lasr_newton_get_stats(c->nt);
-    if (lasr_newton_velocity(c->nt)) {
-        cp->dynamic = 1;
-        memcpy(cp->velocity, lasr_newton_velocity(c->nt), (size_t)lasr_mech_ndof(c->me) * sizeof(double));
-        memcpy(cp->momentum, lasr_newton_momentum(c->nt), (size_t)lasr_mech_ndof(c->me) * sizeof(double));
-        cp->slowest_mode = lasr_newton_slowest_mode(c->nt);
-    }
-    memcpy(cp->chem_state, lasr_chem_state(c->chem), (size_t)c->sc.n * (size_t)nb * sizeof(double));
-    lasr_chem_get_stats(c->chem, &cp->chem_stats);
-    cp->dt_days = ls->dt;
-    cp->steps = c->steps;
-    cp->substeps = c->substeps;
-    cp->k_out = ls->k_out;
-    cp->n_out = ls->n_out;
-    memcpy(cp->rows, c->rows, (size_t)c->n_rows * N_COLS * sizeof(double));
-    memcpy(cp->field_t, out->t, (size_t)out->n_steps * sizeof(double));
-    char path[4200];
-    snprintf(path, sizeof path, "%s/checkpoint.h5", outdir);
-    rc = lasr_checkpoint_write(ctx, path, cp);
-    lasr_checkpoint_destroy(&cp);
-    return rc;
-}
-
-/* Does the checkpoint belong to this freshly set-up scene?  The mesh, regenerated from
- * the saved scenario, must be the one of the checkpoint (same build, same input). */
-static int check_fit(lasr_ctx *ctx, const coupled *c, const lasr_checkpoint *cp)
-{
-    const lasr_mesh *m = c->mesh;
-    if (cp->n_particles != m->n_particles || cp->n_facets != m->n_facets ||
-        cp->mesh_hash != lasr_checkpoint_mesh_hash(m))
-        return lasr_error(ctx, LASR_ERR_INPUT,
-                          "the checkpoint's mesh (%lld particles, %lld facets) is not the one regenerated from "
-                          "its scenario (%lld particles, %lld facets%s): another build or mesostructure input?",
-                          (long long)cp->n_particles, (long long)cp->n_facets, (long long)m->n_particles,
-                          (long long)m->n_facets,
-                          cp->n_particles == m->n_particles && cp->n_facets == m->n_facets ? ", other positions"
-                                                                                          : "");
-    if (cp->n_aggregates != c->sc.n || cp->n_chem_state != lasr_chem_n_state(c->chem) ||
-        cp->n_hist != lasr_newton_n_hist(c->nt) || cp->n_cols != N_COLS || cp->n_rows < 1 ||
-        cp->n_field_steps < 1 || !(cp->dt_days > 0) || cp->k_out < 1)
-        return lasr_error(ctx, LASR_ERR_INPUT,
-                          "the checkpoint does not fit this scene (%lld aggregates × %d states, %d history "
-                          "values per facet, %d series columns; the scene has %lld × %d, %d, %d)",
-                          (long long)cp->n_aggregates, cp->n_chem_state, cp->n_hist, cp->n_cols, (long long)c->sc.n,
-                          lasr_chem_n_state(c->chem), lasr_newton_n_hist(c->nt), N_COLS);
-    for (int k = 0; k < N_COLS; k++)
-        if (strcmp(cp->col_names[k], cols_all[k]) != 0)
-            return lasr_error(ctx, LASR_ERR_INPUT, "the checkpoint's series column %d is %s, expected %s", k,
-                              cp->col_names[k], cols_all[k]);
-    return LASR_OK;
-}
-
-/* The state of a checkpoint (check_fit passed) into the run; series.csv is rewritten up
- * to it. */
-static int restore(lasr_ctx *ctx, coupled *c, const lasr_checkpoint *cp, lasr_csv *csv, loop_state *ls)
-{
-    const lasr_mesh *m = c->mesh;
-    int64_t ndof = lasr_mech_ndof(c->me);
-    memcpy(c->q, cp->q, (size_t)ndof * sizeof(double));
-    memcpy(c->q_last, cp->q, (size_t)ndof * sizeof(double));
-    memcpy(c->eps0, cp->eps0, (size_t)m->n_facets * sizeof(double));
-    memcpy(c->eps0_last, cp->eps0, (size_t)m->n_facets * sizeof(double));
-    memcpy(c->eps_ref, cp->eps_ref, sizeof c->eps_ref);
-    if (cp->n_hist > 0)
-        lasr_newton_set_history(c->nt, cp->history);
-    lasr_newton_set_stats(c->nt, &cp->newton_stats);
-    /* the pseudo-dynamic ramp starts from the saved eigenstrain; a checkpoint of the static
-     * path (or of an earlier build) restarts the pseudo-dynamics at rest */
-    lasr_newton_set_committed_eigenstrain(c->nt, cp->eps0);
-    if (cp->dynamic)
-        lasr_newton_set_dynamic_state(c->nt, cp->velocity, cp->momentum, cp->slowest_mode);
-    else
-        lasr_newton_set_dynamic_state(c->nt, NULL, NULL, 1.0);
-    int rc = lasr_chem_set_state(ctx, c->chem, cp->t_days, cp->chem_state, &cp->chem_stats);
-    if (rc)
-        return rc;
-    if ((rc = grow_rows(ctx, c, cp->n_rows)))
-        return rc;
-    memcpy(c->rows, cp->rows, (size_t)cp->n_rows * N_COLS * sizeof(double));
-    c->n_rows = cp->n_rows;
-    for (int r = 0; r < c->n_rows && rc == LASR_OK; r++)
-        rc = csv_row(ctx, c, csv, c->rows + (size_t)r * N_COLS);
-    c->steps = cp->steps;
-    c->substeps = cp->substeps;
-    ls->time = cp->t_days;
-    ls->dt = cp->dt_days;
-    ls->k_out = cp->k_out;
-    ls->n_out = cp->n_out;
-    return rc;
-}
-
 /* The loop from t = 0 (cp NULL) or from a checkpoint. */
 static int run_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir, const lasr_checkpoint *cp,
                        lasr_summary *sum, lasr_timings *t, lasr_progress *p)
@@ -806,7 +520,7 @@ static int run_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
         rc = setup_mechanics(ctx, s, &c);
     /* A restart checks the checkpoint against the regenerated scene before it writes. */
     if (rc == LASR_OK && cp)
-        rc = check_fit(ctx, &c, cp);
+        rc = lasr_coupled_check_fit(ctx, &c, cp);
     char path[4200];
     /* A checkpoint left by an earlier run in this folder (--force) is not this run's. */
     snprintf(path, sizeof path, "%s/checkpoint.h5", outdir);
@@ -818,7 +532,7 @@ static int run_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
         int n = 0;
         for (int k = 0; k < N_COLS; k++)
             if (c.show[k])
-                names[n++] = cols_all[k];
+                names[n++] = lasr_coupled_cols[k];
         rc = lasr_csv_open(ctx, path, n, names, &csv);
     }
     double t_out = 0.0;
@@ -830,8 +544,8 @@ static int run_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
     }
     if (cp) {
         if (rc == LASR_OK)
-            rc = restore(ctx, &c, cp, csv, &ls);
-        /* wall_s goes on from the checkpoint's last row (check_fit: n_rows >= 1) */
+            rc = lasr_coupled_restore(ctx, &c, cp, csv, &ls);
+        /* wall_s goes on from the checkpoint's last row (lasr_coupled_check_fit: n_rows >= 1) */
         if (rc == LASR_OK)
             wall0 = lasr_wtime() - cp->rows[(size_t)(cp->n_rows - 1) * N_COLS + C_WALL];
     } else {
@@ -840,7 +554,7 @@ static int run_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
         if (rc == LASR_OK) {
             double imposed = c.imposed;
             c.imposed = 0.0;
-            update_eigenstrain(&c);
+            lasr_coupled_eigenstrain(&c);
             c.imposed = imposed;
             rc = equilibrate(ctx, &c, (int)lasr_scn_int(s, "coupling.max_substeps"), 0.0, 0.0, NULL);
         }
@@ -872,9 +586,10 @@ static int run_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
         if (c.law.inelastic)
             lasr_newton_forget(c.nt);
         if (rc == LASR_OK)
-            rc = lasr_couple_output_publish(ctx, &out, c.n_rows, N_COLS, cols_all, c.show, c.rows, c.law.inelastic);
+            rc = lasr_couple_output_publish(ctx, &out, c.n_rows, N_COLS, lasr_coupled_cols, c.show, c.rows,
+                                            c.law.inelastic);
         if (rc == LASR_OK)
-            rc = write_checkpoint(ctx, &c, s, &ls, &out, outdir, 0);
+            rc = lasr_coupled_write_checkpoint(ctx, &c, s, &ls, &out, outdir, 0);
         ck_last = lasr_wtime();
         t_ck += ck_last - t2;
     }
@@ -889,7 +604,7 @@ static int run_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
         t_chem += lasr_wtime() - t0;
         if (rc)
             break;
-        double dmax = update_eigenstrain(&c);
+        double dmax = lasr_coupled_eigenstrain(&c);
         int used = 1;
         rc = equilibrate(ctx, &c, max_sub, t_next, t_next - ls.time, &used);
         if (rc)
@@ -939,9 +654,10 @@ static int run_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
         }
         if (sync && ls.time < t_end && lasr_wtime() - ck_last >= ck_wall) {
             double t2 = lasr_wtime();
-            rc = lasr_couple_output_publish(ctx, &out, c.n_rows, N_COLS, cols_all, c.show, c.rows, c.law.inelastic);
+            rc = lasr_couple_output_publish(ctx, &out, c.n_rows, N_COLS, lasr_coupled_cols, c.show, c.rows,
+                                            c.law.inelastic);
             if (rc == LASR_OK)
-                rc = write_checkpoint(ctx, &c, s, &ls, &out, outdir, 0);
+                rc = lasr_coupled_write_checkpoint(ctx, &c, s, &ls, &out, outdir, 0);
             ck_last = lasr_wtime();
             t_ck += ck_last - t2;
         }
@@ -949,13 +665,14 @@ static int run_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
     /* Whatever happened after the files were opened, close them valid. */
     double t1 = lasr_wtime();
     if (out_open) {
-        int crc = lasr_couple_output_close(ctx, &out, c.n_rows, N_COLS, cols_all, c.show, c.rows, c.law.inelastic);
+        int crc = lasr_couple_output_close(ctx, &out, c.n_rows, N_COLS, lasr_coupled_cols, c.show, c.rows,
+                                           c.law.inelastic);
         if (rc == LASR_OK || stopped)
             rc = crc ? crc : rc;
         /* The final state, or the state at the stop, after result.h5 holds all its steps. */
         if (crc == LASR_OK && (rc == LASR_OK || stopped)) {
             double t2 = lasr_wtime();
-            int wrc = write_checkpoint(ctx, &c, s, &ls, &out, outdir, rc == LASR_OK);
+            int wrc = lasr_coupled_write_checkpoint(ctx, &c, s, &ls, &out, outdir, rc == LASR_OK);
             if (wrc)
                 rc = wrc;
             t_ck_end = lasr_wtime() - t2;
