@@ -504,5 +504,6 @@ done:
     lasr_newton_destroy(&nt2);
     lasr_mech_destroy(&me);
     lasr_mesh_destroy(&m);
+    lasr_scene_law_free(&law);
     return rc;
 }
