@@ -1,6 +1,8 @@
 /* h5.h — HDF5 output helpers: every dataset carries a "units" attribute.
  * A file is written as "<path>.tmp" and renamed into place by lasr_h5_close(), so a
- * crash never leaves a half-written file under the final name. */
+ * crash never leaves a half-written file under the final name.  lasr_h5_open_rw writes
+ * an existing file in place instead, for a caller that publishes copies of it itself
+ * (the live result file of coupled runs, src/couple/couple_output.c). */
 #ifndef LASR_H5_H
 #define LASR_H5_H
 
@@ -20,12 +22,22 @@ typedef struct lasr_h5_filters {
 lasr_h5_filters lasr_h5_default_filters(void);
 
 int lasr_h5_create(lasr_ctx *ctx, const char *path, lasr_h5 **out);
-/* Flush, close and rename into place. */
+/* An existing file opened for writing in place: no temporary, close does not rename and
+ * abort does not delete it. */
+int lasr_h5_open_rw(lasr_ctx *ctx, const char *path, lasr_h5 **out);
+/* Flush, close and rename into place (in place: flush and close). */
 int lasr_h5_close(lasr_ctx *ctx, lasr_h5 **h5);
+/* Flush every buffer to the file: after it the bytes on disk are a complete HDF5 file
+ * (the default file format has no "open for writing" mark in its superblock). */
+int lasr_h5_flush(lasr_ctx *ctx, lasr_h5 *h5);
+/* 1 if the object at the absolute path exists (every group on the way too), else 0. */
+int lasr_h5_exists(lasr_h5 *h5, const char *path);
+/* Remove the object at path if it exists (its space is not reclaimed). */
+int lasr_h5_remove(lasr_ctx *ctx, lasr_h5 *h5, const char *path);
 void lasr_h5_set_filters(lasr_h5 *h5, const lasr_h5_filters *f);
 /* Deflate level of every class for datasets written from now on (0 = none). */
 void lasr_h5_set_compression(lasr_h5 *h5, int level);
-/* Close and delete the temporary file (error path). NULL-safe. */
+/* Close and delete the temporary file (error path; in place: close only). NULL-safe. */
 void lasr_h5_abort(lasr_h5 **h5);
 /* Datasets (intermediate groups are created): rank 1 or 2, dims[0] rows × dims[1]. */
 int lasr_h5_write_f64(lasr_ctx *ctx, lasr_h5 *h5, const char *dset, int rank,

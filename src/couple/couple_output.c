@@ -8,10 +8,10 @@
  *
  * Valid after a kill at any moment (issue 8).  The mesh and provenance are written first
  * (lasr_h5: temporary + rename) as result.h5; the steps then go to a live copy,
- * result.h5.tmp, opened with raw HDF5.  At each checkpoint the series so far is written
- * into the live file, the file is flushed (H5Fflush: after it the bytes on disk are a
- * complete HDF5 file; the default file format has no "open for writing" mark in its
- * superblock), copied to result.h5.pub, fsync'ed and renamed over result.h5.  At the end
+ * result.h5.tmp, written in place (lasr_h5_open_rw).  At each checkpoint the series so far
+ * is written into the live file, the file is flushed (lasr_h5_flush: after it the bytes on
+ * disk are a complete HDF5 file), copied to result.h5.pub, fsync'ed and renamed over
+ * result.h5.  At the end
  * the live file is closed and renamed into place.  So result.h5 is always a complete
  * file: the mesh alone, the state of the last checkpoint, or the finished run.  A restart
  * copies result.h5 back to the live file and drops the steps written after its checkpoint
@@ -27,7 +27,6 @@
 #include "lasr/xdmf.h"
 
 #include <fcntl.h>
-#include <hdf5.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -74,7 +73,6 @@ static int copy_file(const char *src, const char *dst)
 static int alloc_buffers(lasr_ctx *ctx, lasr_couple_output *o, const char *dir, const lasr_mesh *m, int cap)
 {
     memset(o, 0, sizeof *o);
-    o->file = -1;
     snprintf(o->dir, sizeof o->dir, "%s", dir);
     o->m = m;
     int64_t big = m->n_particles > m->n_facets ? m->n_particles : m->n_facets;
@@ -98,11 +96,15 @@ static int open_live(lasr_ctx *ctx, lasr_couple_output *o)
         unlink(live);
         return lasr_error(ctx, LASR_ERR_IO, "%s: cannot copy to %s (disk full?)", path, live);
     }
-    o->file = H5Fopen(live, H5F_ACC_RDWR, H5P_DEFAULT);
-    if (o->file < 0) {
+    int rc = lasr_h5_open_rw(ctx, live, &o->live);
+    if (rc) {
         unlink(live);
-        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot open for writing", live);
+        return rc;
     }
+    /* per-step fields are floating-point noise: stored uncompressed */
+    lasr_h5_filters f = lasr_h5_default_filters();
+    f.float_shuffle = f.float_deflate = 0;
+    lasr_h5_set_filters(o->live, &f);
     return LASR_OK;
 }
 
@@ -144,7 +146,7 @@ int lasr_couple_output_resume(lasr_ctx *ctx, lasr_couple_output *o, const char *
     char g[64];
     for (int i = 0; i < n_steps; i++) {
         snprintf(g, sizeof g, "/steps/%06d", i);
-        if (H5Lexists(o->file, "/steps", H5P_DEFAULT) <= 0 || H5Lexists(o->file, g, H5P_DEFAULT) <= 0) {
+        if (!lasr_h5_exists(o->live, g)) {
             lasr_couple_output_abort(o);
             return lasr_error(ctx, LASR_ERR_INPUT,
                               "%s/result.h5 holds %d field steps, the checkpoint needs %d: it is not the "
@@ -154,59 +156,26 @@ int lasr_couple_output_resume(lasr_ctx *ctx, lasr_couple_output *o, const char *
         o->t[i] = t_days[i];
     }
     o->n_steps = n_steps;
-    int bad = 0;
     for (int i = n_steps;; i++) {
         snprintf(g, sizeof g, "/steps/%06d", i);
-        if (H5Lexists(o->file, g, H5P_DEFAULT) <= 0)
+        if (!lasr_h5_exists(o->live, g))
             break;
-        bad |= H5Ldelete(o->file, g, H5P_DEFAULT) < 0;
+        if ((rc = lasr_h5_remove(ctx, o->live, g)))
+            break;
     }
-    if (H5Lexists(o->file, "/series", H5P_DEFAULT) > 0)
-        bad |= H5Ldelete(o->file, "/series", H5P_DEFAULT) < 0;
-    if (bad) {
+    if (rc == LASR_OK)
+        rc = lasr_h5_remove(ctx, o->live, "/series");
+    if (rc)
         lasr_couple_output_abort(o);
-        return lasr_error(ctx, LASR_ERR_IO, "%s/result.h5.tmp: cannot drop the steps after the checkpoint", dir);
-    }
-    return LASR_OK;
+    return rc;
 }
 
-static int str_attr(hid_t obj, const char *name, const char *value)
-{
-    hid_t type = H5Tcopy(H5T_C_S1);
-    if (type < 0)
-        return -1;
-    hid_t space = H5Screate(H5S_SCALAR);
-    int bad = H5Tset_size(type, strlen(value) + 1) < 0 || space < 0;
-    hid_t a = bad ? -1 : H5Acreate2(obj, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
-    bad = bad || a < 0 || H5Awrite(a, type, value) < 0;
-    if (a >= 0)
-        H5Aclose(a);
-    if (space >= 0)
-        H5Sclose(space);
-    H5Tclose(type);
-    return bad ? -1 : 0;
-}
-
-/* A double dataset (rank 1 or 2, intermediate groups created) with its "units". */
+/* A double dataset (rank 1 or 2) of the live file with its "units". */
 static int write_f64(lasr_ctx *ctx, lasr_couple_output *o, const char *path, int rank, int64_t d0, int64_t d1,
                      const double *data, const char *units)
 {
-    hsize_t dims[2] = {(hsize_t)d0, (hsize_t)d1};
-    hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
-    int bad = lcpl < 0 || H5Pset_create_intermediate_group(lcpl, 1) < 0;
-    hid_t sp = bad ? -1 : H5Screate_simple(rank, dims, NULL);
-    hid_t d = sp < 0 ? -1 : H5Dcreate2(o->file, path, H5T_IEEE_F64LE, sp, lcpl, H5P_DEFAULT, H5P_DEFAULT);
-    bad = bad || d < 0;
-    if (!bad && d0 > 0 && (rank == 1 || d1 > 0))
-        bad = H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0;
-    bad = bad || str_attr(d, "units", units) < 0;
-    if (d >= 0)
-        H5Dclose(d);
-    if (sp >= 0)
-        H5Sclose(sp);
-    if (lcpl >= 0)
-        H5Pclose(lcpl);
-    return bad ? lasr_error(ctx, LASR_ERR_IO, "%s/result.h5: cannot write %s (disk full?)", o->dir, path) : LASR_OK;
+    const int64_t dims[2] = {d0, d1};
+    return lasr_h5_write_f64(ctx, o->live, path, rank, dims, data, units);
 }
 
 /* Columns [c0, c0+3) of the 6-DOF vector q as an n × 3 array in o->buf. */
@@ -249,19 +218,8 @@ int lasr_couple_output_step(lasr_ctx *ctx, lasr_couple_output *o, double t_days,
     if (crack_opening && (rc = write_f64(ctx, o, DSET("crack_opening"), 1, nf, 0, crack_opening, "mm")))
         return rc;
 #undef DSET
-    hid_t gid = H5Gopen2(o->file, g, H5P_DEFAULT);
-    double tv = t_days;
-    hid_t sp = H5Screate(H5S_SCALAR);
-    hid_t a = gid < 0 || sp < 0 ? -1 : H5Acreate2(gid, "t_days", H5T_IEEE_F64LE, sp, H5P_DEFAULT, H5P_DEFAULT);
-    int bad = a < 0 || H5Awrite(a, H5T_NATIVE_DOUBLE, &tv) < 0;
-    if (a >= 0)
-        H5Aclose(a);
-    if (sp >= 0)
-        H5Sclose(sp);
-    if (gid >= 0)
-        H5Gclose(gid);
-    if (bad)
-        return lasr_error(ctx, LASR_ERR_IO, "%s/result.h5: cannot write the time of %s", o->dir, g);
+    if ((rc = lasr_h5_attr_f64(ctx, o->live, g, "t_days", t_days)))
+        return rc;
     if (o->n_steps == o->cap) {
         double *nt = realloc(o->t, (size_t)(2 * o->cap) * sizeof *nt);
         if (!nt)
@@ -277,12 +235,12 @@ int lasr_couple_output_step(lasr_ctx *ctx, lasr_couple_output *o, double t_days,
 static int write_series(lasr_ctx *ctx, lasr_couple_output *o, int n_rows, int n_cols, const char *const *cols,
                         const unsigned char *show, const double *rows)
 {
-    if (H5Lexists(o->file, "/series", H5P_DEFAULT) > 0 && H5Ldelete(o->file, "/series", H5P_DEFAULT) < 0)
-        return lasr_error(ctx, LASR_ERR_IO, "%s/result.h5: cannot replace /series", o->dir);
+    int rc = lasr_h5_remove(ctx, o->live, "/series");
+    if (rc)
+        return rc;
     double *col = malloc((size_t)(n_rows + 1) * sizeof *col);
     if (!col)
         return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
-    int rc = LASR_OK;
     for (int c = 0; rc == LASR_OK && c < n_cols; c++) {
         if (show && !show[c])
             continue;
@@ -346,7 +304,9 @@ int lasr_couple_output_publish(lasr_ctx *ctx, lasr_couple_output *o, int n_rows,
     snprintf(live, sizeof live, "%s/result.h5.tmp", o->dir);
     snprintf(pub, sizeof pub, "%s/result.h5.pub", o->dir);
     snprintf(path, sizeof path, "%s/result.h5", o->dir);
-    if (H5Fflush(o->file, H5F_SCOPE_GLOBAL) < 0 || copy_file(live, pub) != 0 || rename(pub, path) != 0) {
+    if ((rc = lasr_h5_flush(ctx, o->live)))
+        return rc;
+    if (copy_file(live, pub) != 0 || rename(pub, path) != 0) {
         unlink(pub);
         return lasr_error(ctx, LASR_ERR_IO, "%s: cannot publish the results so far (disk full?)", path);
     }
@@ -365,9 +325,7 @@ int lasr_couple_output_close(lasr_ctx *ctx, lasr_couple_output *o, int n_rows, i
     char live[4200], path[4200];
     snprintf(live, sizeof live, "%s/result.h5.tmp", o->dir);
     snprintf(path, sizeof path, "%s/result.h5", o->dir);
-    int bad = H5Fflush(o->file, H5F_SCOPE_GLOBAL) < 0;
-    bad |= H5Fclose(o->file) < 0;
-    o->file = -1;
+    int bad = lasr_h5_close(ctx, &o->live) != LASR_OK;
     if (!bad) {
         int fd = open(live, O_RDONLY);
         bad = fd < 0 || fsync(fd) != 0;
@@ -387,13 +345,12 @@ int lasr_couple_output_close(lasr_ctx *ctx, lasr_couple_output *o, int n_rows, i
 
 void lasr_couple_output_abort(lasr_couple_output *o)
 {
-    if (o->file >= 0) {
-        H5Fclose(o->file);
+    if (o->live) {
+        lasr_h5_abort(&o->live);
         char live[4200];
         snprintf(live, sizeof live, "%s/result.h5.tmp", o->dir);
         unlink(live);
     }
-    o->file = -1;
     free(o->buf);
     free(o->t);
     o->buf = o->t = NULL;

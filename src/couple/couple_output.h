@@ -9,7 +9,7 @@
 #include "lasr/scenario.h"
 
 typedef struct lasr_couple_output {
-    int64_t file;       /* HDF5 handle (hid_t) of the live file result.h5.tmp, < 0 when closed */
+    struct lasr_h5 *live; /* the live file result.h5.tmp, NULL when closed */
     char dir[4096];
     const lasr_mesh *m;
     int n_steps, cap;

@@ -507,7 +507,6 @@ static int run_coupled(lasr_ctx *ctx, const lasr_scenario *s, const char *outdir
     memset(&c, 0, sizeof c);
     lasr_couple_output out;
     memset(&out, 0, sizeof out);
-    out.file = -1;
     lasr_csv *csv = NULL;
     int out_open = 0;
     loop_state ls = {0.0, lasr_scn_num(s, "coupling.dt_initial_days"), 1, 0};

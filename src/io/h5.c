@@ -31,7 +31,7 @@ struct lasr_h5 {
     hid_t file;
     lasr_h5_filters filters;
     char path[4096];
-    char tmp[4200];
+    char tmp[4200]; /* "" when written in place */
 };
 
 int lasr_h5_create(lasr_ctx *ctx, const char *path, lasr_h5 **out)
@@ -55,6 +55,61 @@ int lasr_h5_create(lasr_ctx *ctx, const char *path, lasr_h5 **out)
     return LASR_OK;
 }
 
+int lasr_h5_open_rw(lasr_ctx *ctx, const char *path, lasr_h5 **out)
+{
+    lasr_h5 *h = calloc(1, sizeof *h);
+    if (!h)
+        return lasr_error(ctx, LASR_ERR_NOMEM, "out of memory");
+    snprintf(h->path, sizeof h->path, "%s", path);
+    h->filters = lasr_h5_default_filters();
+    H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+    errno = 0;
+    h->file = H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT);
+    if (h->file < 0) {
+        int err = errno;
+        free(h);
+        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot open for writing: %s", path,
+                          err ? strerror(err) : "HDF5 refused it");
+    }
+    *out = h;
+    return LASR_OK;
+}
+
+int lasr_h5_flush(lasr_ctx *ctx, lasr_h5 *h)
+{
+    errno = 0;
+    if (H5Fflush(h->file, H5F_SCOPE_GLOBAL) < 0)
+        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot flush: %s", h->path,
+                          write_reason(errno, "HDF5 flush failed (disk full?)"));
+    return LASR_OK;
+}
+
+int lasr_h5_exists(lasr_h5 *h, const char *path)
+{
+    char buf[2048];
+    snprintf(buf, sizeof buf, "%s", path);
+    for (char *p = buf + 1;; p++) {
+        if (*p != '/' && *p != '\0')
+            continue;
+        char keep = *p;
+        *p = '\0';
+        if (H5Lexists(h->file, buf, H5P_DEFAULT) <= 0)
+            return 0;
+        if (!keep)
+            return 1;
+        *p = keep;
+    }
+}
+
+int lasr_h5_remove(lasr_ctx *ctx, lasr_h5 *h, const char *path)
+{
+    if (!lasr_h5_exists(h, path))
+        return LASR_OK;
+    if (H5Ldelete(h->file, path, H5P_DEFAULT) < 0)
+        return lasr_error(ctx, LASR_ERR_IO, "%s: cannot remove %s", h->path, path);
+    return LASR_OK;
+}
+
 int lasr_h5_close(lasr_ctx *ctx, lasr_h5 **hp)
 {
     if (!hp || !*hp)
@@ -67,13 +122,14 @@ int lasr_h5_close(lasr_ctx *ctx, lasr_h5 **hp)
         bad = 1;
         err = errno;
     }
-    if (!bad && rename(h->tmp, h->path) != 0) {
+    if (!bad && h->tmp[0] && rename(h->tmp, h->path) != 0) {
         bad = 1;
         err = errno;
     }
     int rc = LASR_OK;
     if (bad) {
-        unlink(h->tmp);
+        if (h->tmp[0])
+            unlink(h->tmp);
         rc = lasr_error(ctx, LASR_ERR_IO, "%s: cannot finish writing the HDF5 file: %s", h->path,
                         write_reason(err, "HDF5 flush or close failed (disk full?)"));
     }
@@ -115,7 +171,8 @@ void lasr_h5_abort(lasr_h5 **hp)
     if (!hp || !*hp)
         return;
     H5Fclose((*hp)->file);
-    unlink((*hp)->tmp);
+    if ((*hp)->tmp[0])
+        unlink((*hp)->tmp);
     free(*hp);
     *hp = NULL;
 }
