@@ -59,10 +59,8 @@ int lasr_validate_chem(lasr_ctx *ctx, const lasr_scenario *s)
     const char *name = lasr_scn_str(s, "asr.model");
     const lasr_asr_ops *model = lasr_asr_model_find(name);
     if (!model) {
-        char names[256] = "";
-        for (const lasr_asr_ops *const *m = lasr_asr_models(); *m; m++)
-            strncat(strncat(names, " ", sizeof names - strlen(names) - 1), (*m)->name,
-                    sizeof names - strlen(names) - 1);
+        char names[256];
+        lasr_asr_model_names(names, sizeof names);
         return lasr_scn_key_error(ctx, s, "asr.model", "unknown ASR model '%s' (known:%s)", name, names);
     }
     /* a key of another model, given explicitly, would be silently ignored */

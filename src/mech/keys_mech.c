@@ -99,10 +99,8 @@ int lasr_validate_mech(lasr_ctx *ctx, const lasr_scenario *s)
     if (strcmp(law, "auto") != 0) {
         const lasr_facet_law_ops *ops = lasr_facet_law_find(law);
         if (!ops) {
-            char names[256] = "";
-            for (const lasr_facet_law_ops *const *l = lasr_facet_laws(); *l; l++)
-                strncat(strncat(names, " ", sizeof names - strlen(names) - 1), (*l)->name,
-                        sizeof names - strlen(names) - 1);
+            char names[256];
+            lasr_facet_law_names(names, sizeof names);
             return lasr_scn_key_error(ctx, s, "material.law", "unknown facet law '%s' (known: auto%s)", law, names);
         }
         if (ops->n_hist > 0 && strcmp(lasr_scn_str(s, "physics.mechanics"), "elastic") == 0)

@@ -150,7 +150,7 @@ int main(void)
         lasr_chem_destroy(&c);
     }
     /* KLU factorizes the same blocks exactly: the block inverse must step like it (an
-     * approximate inverse took 2.7x the steps here) */
+     * approximate inverse, e.g. a transposed one, takes several times the steps) */
     CHECK(nst[0] > 0 && nst[0] <= nst[1] + nst[1] / 10);
 
     /* a recoverable status from the right-hand side: CVODE cuts its step and goes on to the
